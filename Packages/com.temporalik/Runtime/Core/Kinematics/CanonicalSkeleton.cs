@@ -1,0 +1,46 @@
+using System.Collections.Generic;
+
+namespace TemporalIK.Core.Kinematics
+{
+    /// <summary>
+    /// The 21-joint skeleton the model predicts (the report's Table 4.2, Motive naming).
+    /// Index constants are the joint order used by every encoding; rest offsets come from the data or the model.
+    /// </summary>
+    public static class CanonicalSkeleton
+    {
+        public const int Hips = 0, Spine = 1, Spine1 = 2, Neck = 3, Head = 4;
+        public const int LeftShoulder = 5, LeftArm = 6, LeftForeArm = 7, LeftHand = 8;
+        public const int RightShoulder = 9, RightArm = 10, RightForeArm = 11, RightHand = 12;
+        public const int LeftUpLeg = 13, LeftLeg = 14, LeftFoot = 15, LeftToeBase = 16;
+        public const int RightUpLeg = 17, RightLeg = 18, RightFoot = 19, RightToeBase = 20;
+        public const int JointCount = 21;
+
+        public static readonly IReadOnlyList<string> JointNames = new[]
+        {
+            "Hips", "Spine", "Spine1", "Neck", "Head",
+            "LeftShoulder", "LeftArm", "LeftForeArm", "LeftHand",
+            "RightShoulder", "RightArm", "RightForeArm", "RightHand",
+            "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase",
+            "RightUpLeg", "RightLeg", "RightFoot", "RightToeBase",
+        };
+
+        public static readonly IReadOnlyList<int> Parents = new[]
+        {
+            -1, Hips, Spine, Spine1, Neck,
+            Spine1, LeftShoulder, LeftArm, LeftForeArm,
+            Spine1, RightShoulder, RightArm, RightForeArm,
+            Hips, LeftUpLeg, LeftLeg, LeftFoot,
+            Hips, RightUpLeg, RightLeg, RightFoot,
+        };
+
+        /// <summary>The joint on the other side of the body (itself on the midline), for mirroring.</summary>
+        public static readonly IReadOnlyList<int> MirrorOf = new[]
+        {
+            Hips, Spine, Spine1, Neck, Head,
+            RightShoulder, RightArm, RightForeArm, RightHand,
+            LeftShoulder, LeftArm, LeftForeArm, LeftHand,
+            RightUpLeg, RightLeg, RightFoot, RightToeBase,
+            LeftUpLeg, LeftLeg, LeftFoot, LeftToeBase,
+        };
+    }
+}
