@@ -19,7 +19,13 @@ namespace TemporalIK.Core.Bvh
             FrameCount = frameCount;
             FrameTime = frameTime;
             Motion = motion;
-            for (int i = 0; i < joints.Count; i++) joints[i].Index = i;
+            var roots = new List<BvhJoint>(1);
+            for (int i = 0; i < joints.Count; i++)
+            {
+                joints[i].Index = i;
+                if (joints[i].Parent == null) roots.Add(joints[i]);
+            }
+            Roots = roots;
         }
 
         /// <summary>The file path or name used in messages.</summary>
@@ -29,6 +35,9 @@ namespace TemporalIK.Core.Bvh
         public IReadOnlyList<BvhJoint> Joints { get; }
 
         public BvhJoint Root => Joints[0];
+
+        /// <summary>Every ROOT in file order; most files have one.</summary>
+        public IReadOnlyList<BvhJoint> Roots { get; }
 
         /// <summary>Number of values in one motion frame.</summary>
         public int ChannelCount { get; }

@@ -1,0 +1,217 @@
+using System;
+using System.Collections.Generic;
+using System.Globalization;
+using System.IO;
+using System.Numerics;
+using System.Text;
+
+namespace TemporalIK.Core.Bvh
+{
+    /// <summary>
+    /// Reads BVH files exactly as written (no unit, axis or frame changes) by tokens from a stream: LF or CRLF,
+    /// tabs or spaces, any line layout of the motion, exponent notation, invariant culture, names with spaces,
+    /// any channel set and order per joint, End Sites, several ROOTs, <c>Frames: 0</c>.
+    /// Anything it cannot read as written raises a <see cref="BvhException"/> naming file, line and column.
+    /// </summary>
+    public static class BvhReader
+    {
+        /// <summary>Most channels a joint can list: each of the six at most once.</summary>
+        const int k_MaxChannelsPerJoint = 6;
+
+        /// <summary>Largest float array the runtime allows.</summary>
+        const long k_MaxValues = 0x7FFFFFC7;
+
+        /// <summary>Reads the BVH file at <paramref name="path"/>; messages name the path.</summary>
+        public static BvhDocument Read(string path)
+        {
+            if (path == null) throw new ArgumentNullException(nameof(path));
+            // The reader buffers itself; a 1-byte FileStream buffer disables the stream's own copy.
+            using var stream = new FileStream(path, FileMode.Open, FileAccess.Read, FileShare.Read, 1, FileOptions.SequentialScan);
+            return Read(stream, path);
+        }
+
+        /// <summary>Reads a BVH document from <paramref name="stream"/> (UTF-8 or ASCII) to its end.</summary>
+        /// <param name="sourceName">The file name used in messages and kept as <see cref="BvhDocument.SourceName"/>.</param>
+        public static BvhDocument Read(Stream stream, string sourceName)
+        {
+            if (stream == null) throw new ArgumentNullException(nameof(stream));
+            using var scanner = new BvhScanner(stream, sourceName ?? "<stream>");
+            return Read(scanner);
+        }
+
+        /// <summary>Reads a BVH document held in a string, e.g. one embedded in a test.</summary>
+        public static BvhDocument Parse(string text, string sourceName)
+        {
+            if (text == null) throw new ArgumentNullException(nameof(text));
+            using var stream = new MemoryStream(Encoding.UTF8.GetBytes(text), false);
+            return Read(stream, sourceName);
+        }
+
+        static BvhDocument Read(BvhScanner s)
+        {
+            s.Expect("HIERARCHY");
+            var joints = new List<BvhJoint>();
+            int channelCount = 0;
+
+            var token = s.NextToken();
+            if (!BvhScanner.Is(token, "ROOT")) throw s.Error(BvhScanner.Describe(token), "'ROOT'");
+            while (BvhScanner.Is(token, "ROOT"))
+            {
+                ReadJointTree(s, joints, ref channelCount);
+                token = s.NextToken();
+            }
+            if (!BvhScanner.Is(token, "MOTION")) throw s.Error(BvhScanner.Describe(token), "'ROOT' or 'MOTION'");
+
+            s.Expect("Frames:");
+            long frames = s.ReadCount("a frame count (a non-negative integer)", int.MaxValue);
+            int frameLine = s.TokenLine, frameColumn = s.TokenColumn;
+            if (channelCount > 0 && frames * channelCount > k_MaxValues)
+                throw new BvhException(s.Source, frameLine, frameColumn, frames.ToString(CultureInfo.InvariantCulture),
+                    $"at most {k_MaxValues / channelCount} frames of {channelCount} channels");
+            s.Expect("Frame");
+            s.Expect("Time:");
+            double frameTime = s.ReadDouble("a frame time in seconds");
+            if (!(frameTime > 0))
+                throw s.Error(frameTime.ToString("R", CultureInfo.InvariantCulture), "a positive frame time in seconds");
+
+            int frameCount = (int)frames;
+            int total = frameCount * channelCount;
+            var motion = s.ReadValues(total, k => DescribeSlot(k, frameCount, channelCount, joints));
+            return new BvhDocument(s.Source, joints, channelCount, frameCount, frameTime, motion);
+        }
+
+        /// <summary>Names motion value <paramref name="k"/> (frame, channel, joint); -1 names the declared total.</summary>
+        static string DescribeSlot(int k, int frameCount, int channelCount, List<BvhJoint> joints)
+        {
+            var ci = CultureInfo.InvariantCulture;
+            if (k < 0) return $"{frameCount.ToString(ci)} frames of {channelCount.ToString(ci)} channels";
+            int frame = k / channelCount, channel = k % channelCount;
+            string joint = "";
+            foreach (var j in joints)
+                if (!j.IsEndSite && channel >= j.ChannelStart && channel < j.ChannelStart + j.Channels.Length)
+                    joint = $": {j.Name} {j.Channels[channel - j.ChannelStart].ToKeyword()}";
+            return $"frame {frame.ToString(ci)} of {frameCount.ToString(ci)}, channel {channel.ToString(ci)} of {channelCount.ToString(ci)}{joint}";
+        }
+
+        /// <summary>A joint whose '{' was read and whose OFFSET/CHANNELS may still be coming.</summary>
+        sealed class Pending
+        {
+            public string Name;
+            public BvhJoint Parent;
+            public bool IsEndSite;
+            public bool HasOffset;
+            public Vector3 Offset;
+            public BvhChannel[] Channels;
+            public BvhJoint Joint;
+        }
+
+        /// <summary>Reads one ROOT (its keyword already read) and everything inside its braces, without recursion.</summary>
+        static void ReadJointTree(BvhScanner s, List<BvhJoint> joints, ref int channelCount)
+        {
+            var stack = new List<Pending> { OpenJoint(s, null, false) };
+            while (stack.Count > 0)
+            {
+                var top = stack[stack.Count - 1];
+                var token = s.NextToken();
+                string expected = top.IsEndSite ? "'OFFSET' or '}'"
+                    : top.Joint != null ? "'JOINT', 'End Site' or '}'"
+                    : "'OFFSET', 'CHANNELS', 'JOINT', 'End Site' or '}'";
+                if (BvhScanner.Is(token, "OFFSET") && top.Joint == null)
+                {
+                    if (top.HasOffset) throw s.Error("a second 'OFFSET'", top.IsEndSite ? "'}'" : "'CHANNELS', 'JOINT', 'End Site' or '}'");
+                    float x = s.ReadFloat("the OFFSET's x (a number)");
+                    float y = s.ReadFloat("the OFFSET's y (a number)");
+                    float z = s.ReadFloat("the OFFSET's z (a number)");
+                    top.Offset = new Vector3(x, y, z);
+                    top.HasOffset = true;
+                }
+                else if (BvhScanner.Is(token, "CHANNELS") && top.Joint == null && !top.IsEndSite)
+                {
+                    if (top.Channels != null) throw s.Error("a second 'CHANNELS'", "'OFFSET', 'JOINT', 'End Site' or '}'");
+                    int n = (int)s.ReadCount($"a channel count (0 to {k_MaxChannelsPerJoint})", k_MaxChannelsPerJoint);
+                    var channels = new BvhChannel[n];
+                    for (int i = 0; i < n; i++)
+                    {
+                        var name = s.NextToken();
+                        if (!TryChannel(name, out var channel))
+                            throw s.Error(BvhScanner.Describe(name), $"channel {i + 1} of {n} of joint '{top.Name}' (Xposition, Yposition, Zposition, Xrotation, Yrotation or Zrotation)");
+                        for (int k = 0; k < i; k++)
+                            if (channels[k] == channel)
+                                throw s.Error(BvhScanner.Describe(name), $"a channel joint '{top.Name}' does not list yet");
+                        channels[i] = channel;
+                    }
+                    top.Channels = channels;
+                }
+                else if ((BvhScanner.Is(token, "JOINT") || BvhScanner.Is(token, "End")) && !top.IsEndSite)
+                {
+                    Create(s, top, token, joints, ref channelCount);
+                    stack.Add(OpenJoint(s, top.Joint, BvhScanner.Is(token, "End")));
+                }
+                else if (BvhScanner.Is(token, "}"))
+                {
+                    Create(s, top, token, joints, ref channelCount);
+                    stack.RemoveAt(stack.Count - 1);
+                }
+                else throw s.Error(BvhScanner.Describe(token), expected);
+            }
+        }
+
+        /// <summary>Reads the name after ROOT, JOINT or End (the rest of the line) and the opening brace.</summary>
+        static Pending OpenJoint(BvhScanner s, BvhJoint parent, bool endSite)
+        {
+            string name = s.RestOfLine();
+            int nameLine = s.TokenLine, nameColumn = s.TokenColumn;
+            bool braceRead = false;
+            // "JOINT Hips {" puts the brace on the name's line.
+            if (name.EndsWith("{", StringComparison.Ordinal))
+            {
+                name = name.Substring(0, name.Length - 1).TrimEnd();
+                braceRead = true;
+            }
+            if (endSite)
+            {
+                // "End Site", optionally followed by a name for the site.
+                if (name != "Site" && !name.StartsWith("Site ", StringComparison.Ordinal) && !name.StartsWith("Site\t", StringComparison.Ordinal))
+                    throw new BvhException(s.Source, nameLine, nameColumn, name.Length == 0 ? "end of line" : $"'{name}'", "'Site' after 'End'");
+                name = name.Substring(4).Trim();
+                if (name.Length == 0) name = parent.Name + "_End";
+            }
+            else if (name.Length == 0)
+                throw new BvhException(s.Source, nameLine, nameColumn, "end of line", parent == null ? "a root name after 'ROOT'" : "a joint name after 'JOINT'");
+            if (!braceRead) s.Expect("{");
+            return new Pending { Name = name, Parent = parent, IsEndSite = endSite };
+        }
+
+        /// <summary>Creates the joint once its OFFSET and CHANNELS are read, before its first child or its '}'.</summary>
+        static void Create(BvhScanner s, Pending p, ReadOnlySpan<byte> token, List<BvhJoint> joints, ref int channelCount)
+        {
+            if (p.Joint != null) return;
+            if (!p.HasOffset) throw s.Error(BvhScanner.Describe(token), $"'OFFSET' in {(p.IsEndSite ? "the End Site of" : "joint")} '{(p.IsEndSite ? p.Parent.Name : p.Name)}'");
+            if (p.Channels == null && !p.IsEndSite) throw s.Error(BvhScanner.Describe(token), $"'CHANNELS' in joint '{p.Name}'");
+            var channels = p.Channels ?? Array.Empty<BvhChannel>();
+            p.Joint = new BvhJoint(p.Name, p.Parent, p.Offset, channels, channelCount, p.IsEndSite);
+            channelCount += channels.Length;
+            joints.Add(p.Joint);
+        }
+
+        static bool TryChannel(ReadOnlySpan<byte> token, out BvhChannel channel)
+        {
+            channel = default;
+            if (token.Length != 9) return false;
+            int axis = (token[0] | 0x20) - 'x';
+            if (axis < 0 || axis > 2) return false;
+            if (EqualsIgnoreCase(token.Slice(1), "position")) channel = (BvhChannel)((int)BvhChannel.XPosition + axis);
+            else if (EqualsIgnoreCase(token.Slice(1), "rotation")) channel = (BvhChannel)((int)BvhChannel.XRotation + axis);
+            else return false;
+            return true;
+        }
+
+        static bool EqualsIgnoreCase(ReadOnlySpan<byte> token, string lower)
+        {
+            if (token.Length != lower.Length) return false;
+            for (int i = 0; i < token.Length; i++)
+                if ((token[i] | 0x20) != lower[i]) return false;
+            return true;
+        }
+    }
+}
