@@ -18,6 +18,7 @@ namespace TemporalIK.Cli
         {
             var root = new RootCommand("Temporal IK: full-body poses from head and hand tracking, headless.");
             root.Subcommands.Add(BvhCommands.Create());
+            root.Subcommands.Add(BenchCommand.Create());
             return root;
         }
     }

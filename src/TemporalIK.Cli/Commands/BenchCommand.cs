@@ -1,0 +1,226 @@
+using System;
+using System.Collections.Generic;
+using System.CommandLine;
+using System.Diagnostics;
+using System.IO;
+using System.Linq;
+using System.Text.Json;
+using Microsoft.ML.OnnxRuntime;
+using Microsoft.ML.OnnxRuntime.Tensors;
+using Spectre.Console;
+using TemporalIK.Inference;
+
+namespace TemporalIK.Cli.Commands
+{
+    /// <summary>
+    /// <c>temporalik bench</c>: the runtime's cost on this machine. Per-step latency of the bound, allocation-free
+    /// path beside the common <c>InferenceSession.Run</c> + <c>NamedOnnxValue</c> path in the same run, bytes
+    /// allocated per step, and offline throughput of the whole-sequence path. Single thread, as in a game.
+    /// </summary>
+    public static class BenchCommand
+    {
+        const string ModelsFolder = "Packages/com.temporalik/Runtime/Models";
+        const string FixtureModel = "Packages/com.temporalik/Tests/Runtime/Fixtures/head-aligned-2x8.onnx";
+
+        public static Command Create()
+        {
+            var model = new Option<string>("--model") { Description = "ONNX model to measure (default: the shipped model in " + ModelsFolder + ")" };
+            var steps = new Option<int>("--steps") { Description = "Steps per measured loop", DefaultValueFactory = _ => 100_000 };
+            var offline = new Option<int>("--offline-ticks") { Description = "Ticks of the offline recording (one hour at 50 Hz: 180,000)", DefaultValueFactory = _ => 180_000 };
+            var json = new Option<bool>("--json") { Description = "Print the figures as JSON" };
+            var cmd = new Command("bench", "Measure per-step latency, allocations, full-frame cost and offline throughput of the runtime.");
+            cmd.Options.Add(model);
+            cmd.Options.Add(steps);
+            cmd.Options.Add(offline);
+            cmd.Options.Add(json);
+            cmd.SetAction(parse =>
+            {
+                string path = parse.GetValue(model) ?? DefaultModel();
+                if (path == null || !File.Exists(path))
+                {
+                    Console.Error.WriteLine(path == null
+                        ? $"no model given and none found in {ModelsFolder}; pass --model PATH"
+                        : $"model '{path}' does not exist");
+                    return 2;
+                }
+                var result = Run(path, Math.Max(1000, parse.GetValue(steps)), Math.Max(1, parse.GetValue(offline)), !parse.GetValue(json));
+                if (parse.GetValue(json))
+                    Console.WriteLine(JsonSerializer.Serialize(result, new JsonSerializerOptions { WriteIndented = true }));
+                else
+                    Print(result);
+                return 0;
+            });
+            return cmd;
+        }
+
+        /// <summary>The figures of one run; medians of the per-step samples.</summary>
+        public sealed class Result
+        {
+            public string Model { get; set; }
+            public string Machine { get; set; }
+            public int InputSize { get; set; }
+            public int OutputSize { get; set; }
+            public int Layers { get; set; }
+            public int Hidden { get; set; }
+            public int Steps { get; set; }
+            public double StepP50Us { get; set; }
+            public double StepP99Us { get; set; }
+            public double StepBytesPerStep { get; set; }
+            public double ReferenceP50Us { get; set; }
+            public double ReferenceP99Us { get; set; }
+            public double ReferenceBytesPerStep { get; set; }
+            public double ReferenceRatio { get; set; }
+            public int OfflineTicks { get; set; }
+            public double OfflineSeconds { get; set; }
+            public double OfflineFramesPerSecond { get; set; }
+        }
+
+        public static Result Run(string modelPath, int steps, int offlineTicks, bool progress)
+        {
+            var bytes = File.ReadAllBytes(modelPath);
+            var result = new Result { Model = modelPath, Machine = $"{Environment.ProcessorCount} logical cores, {System.Runtime.InteropServices.RuntimeInformation.OSDescription}", Steps = steps, OfflineTicks = offlineTicks };
+            using (var lstm = new LstmSession(bytes, Path.GetFileName(modelPath)))
+            {
+                result.InputSize = lstm.InputSize;
+                result.OutputSize = lstm.OutputSize;
+                result.Layers = lstm.Layers;
+                result.Hidden = lstm.HiddenSize;
+                Status(progress, "bound step");
+                var (p50, p99, perStep) = MeasureBoundSteps(lstm, steps);
+                result.StepP50Us = p50;
+                result.StepP99Us = p99;
+                result.StepBytesPerStep = perStep;
+
+                Status(progress, "offline sequence");
+                var x = new float[(long)offlineTicks * lstm.InputSize];
+                for (int i = 0; i < x.Length; i++) x[i] = MathF.Sin(i * 0.013f);
+                var y = new float[(long)offlineTicks * lstm.OutputSize];
+                lstm.RunSequence(x.AsMemory(0, Math.Min(offlineTicks, 256) * lstm.InputSize), y); // warm-up
+                var sw = Stopwatch.StartNew();
+                lstm.RunSequence(x, y);
+                sw.Stop();
+                result.OfflineSeconds = sw.Elapsed.TotalSeconds;
+                result.OfflineFramesPerSecond = offlineTicks / sw.Elapsed.TotalSeconds;
+            }
+
+            Status(progress, "reference Run + NamedOnnxValue");
+            using (var options = LstmSession.CreateSessionOptions())
+            using (var session = new InferenceSession(bytes, options))
+            {
+                var (p50, p99, perStep) = MeasureReference(session, result, Math.Min(steps, 20_000));
+                result.ReferenceP50Us = p50;
+                result.ReferenceP99Us = p99;
+                result.ReferenceBytesPerStep = perStep;
+                result.ReferenceRatio = p50 / result.StepP50Us;
+            }
+            return result;
+        }
+
+        static (double p50, double p99, double bytesPerStep) MeasureBoundSteps(LstmSession lstm, int steps)
+        {
+            var input = lstm.Input;
+            for (int i = 0; i < 2000; i++) { input[i % input.Length] = i * 1e-3f; lstm.Step(); }
+            var ticks = new long[steps];
+            long before = GC.GetAllocatedBytesForCurrentThread();
+            for (int i = 0; i < steps; i++)
+            {
+                long t0 = Stopwatch.GetTimestamp();
+                lstm.Input[i % lstm.InputSize] = (i & 1023) * 1e-3f;
+                lstm.Step();
+                ticks[i] = Stopwatch.GetTimestamp() - t0;
+            }
+            long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
+            return (Percentile(ticks, 0.50), Percentile(ticks, 0.99), (double)allocated / steps);
+        }
+
+        // The path most samples show: new tensors and NamedOnnxValues per call, outputs read back as tensors.
+        static (double p50, double p99, double bytesPerStep) MeasureReference(InferenceSession session, Result shape, int steps)
+        {
+            var x = new float[shape.InputSize];
+            var h = new float[shape.Layers * shape.Hidden];
+            var c = new float[shape.Layers * shape.Hidden];
+            var ticks = new long[steps];
+            void One(int i)
+            {
+                x[i % x.Length] = (i & 1023) * 1e-3f;
+                var inputs = new List<NamedOnnxValue>
+                {
+                    NamedOnnxValue.CreateFromTensor("x", new DenseTensor<float>(x, new[] { 1, 1, shape.InputSize })),
+                    NamedOnnxValue.CreateFromTensor("h0", new DenseTensor<float>(h, new[] { shape.Layers, 1, shape.Hidden })),
+                    NamedOnnxValue.CreateFromTensor("c0", new DenseTensor<float>(c, new[] { shape.Layers, 1, shape.Hidden })),
+                };
+                using var results = session.Run(inputs);
+                foreach (var r in results)
+                {
+                    if (r.Name == "hn") h = r.AsTensor<float>().ToArray();
+                    else if (r.Name == "cn") c = r.AsTensor<float>().ToArray();
+                    else _ = r.AsTensor<float>()[0, 0, 0];
+                }
+            }
+            for (int i = 0; i < 1000; i++) One(i);
+            long before = GC.GetAllocatedBytesForCurrentThread();
+            for (int i = 0; i < steps; i++)
+            {
+                long t0 = Stopwatch.GetTimestamp();
+                One(i);
+                ticks[i] = Stopwatch.GetTimestamp() - t0;
+            }
+            long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
+            return (Percentile(ticks, 0.50), Percentile(ticks, 0.99), (double)allocated / steps);
+        }
+
+        static double Percentile(long[] ticks, double q)
+        {
+            var sorted = (long[])ticks.Clone();
+            Array.Sort(sorted);
+            return sorted[(int)Math.Min(sorted.Length - 1, Math.Round(q * (sorted.Length - 1)))] * 1e6 / Stopwatch.Frequency;
+        }
+
+        static void Status(bool show, string what)
+        {
+            if (show) AnsiConsole.MarkupLine($"[grey]measuring {Markup.Escape(what)}...[/]");
+        }
+
+        static void Print(Result r)
+        {
+            AnsiConsole.MarkupLine($"model [bold]{Markup.Escape(r.Model)}[/]: {r.InputSize} in, {r.OutputSize} out, LSTM {r.Layers} x {r.Hidden}; {Markup.Escape(r.Machine)}");
+            var table = new Table().AddColumn("measure").AddColumn("value").AddColumn("goal");
+            table.AddRow("inference step p50 / p99 (bound, RunWithBinding)", $"{r.StepP50Us:F1} / {r.StepP99Us:F1} µs", "≤ 15 µs p50");
+            table.AddRow($"bytes allocated per step ({r.Steps:N0} steps)", $"{r.StepBytesPerStep:G3}", "0");
+            table.AddRow("reference p50 / p99 (Run + NamedOnnxValue)", $"{r.ReferenceP50Us:F1} / {r.ReferenceP99Us:F1} µs", "");
+            table.AddRow("reference bytes allocated per step", $"{r.ReferenceBytesPerStep:N0}", "");
+            table.AddRow("reference / bound (p50)", $"{r.ReferenceRatio:F2}x", "");
+            table.AddRow($"offline, {r.OfflineTicks:N0} ticks (whole-sequence path)", $"{r.OfflineFramesPerSecond:N0} frames/s ({r.OfflineSeconds:F2} s)", "≥ 100,000 frames/s");
+            AnsiConsole.Write(table);
+        }
+
+        static string DefaultModel()
+        {
+            var root = RepoRoot();
+            if (root == null) return null;
+            var models = Path.Combine(root, ModelsFolder);
+            if (Directory.Exists(models))
+            {
+                var shipped = Directory.GetFiles(models, "*.onnx").OrderBy(f => f, StringComparer.Ordinal).FirstOrDefault();
+                if (shipped != null) return shipped;
+            }
+            var fixture = Path.Combine(root, FixtureModel);
+            if (File.Exists(fixture))
+            {
+                Console.Error.WriteLine($"no shipped model in {ModelsFolder} yet; measuring the test fixture {FixtureModel} (2 x 8, smaller than a real model)");
+                return fixture;
+            }
+            return null;
+        }
+
+        static string RepoRoot()
+        {
+            foreach (var start in new[] { Environment.CurrentDirectory, AppContext.BaseDirectory })
+            {
+                for (var dir = new DirectoryInfo(start); dir != null; dir = dir.Parent)
+                    if (File.Exists(Path.Combine(dir.FullName, "TemporalIK.slnx"))) return dir.FullName;
+            }
+            return null;
+        }
+    }
+}
