@@ -1,0 +1,187 @@
+using System;
+using System.Collections.Generic;
+using System.Diagnostics;
+using System.IO;
+using System.Linq;
+using System.Text.Json;
+using Microsoft.ML.OnnxRuntime;
+using NUnit.Framework;
+
+namespace TemporalIK.Tests.Tools
+{
+    /// <summary>
+    /// The contract between the Python trainer and the C# runtime (issue 10 item 8): a tiny data set, a few
+    /// seconds of training, ONNX export, then ONNX Runtime loads the model, finds its metadata, and reproduces
+    /// what torch computed for the reference inputs the exporter wrote beside it.
+    /// Needs Debian's python3-torch and python3-onnx (installed by .ci/run); skips cleanly without them.
+    /// </summary>
+    [TestFixture]
+    public class TrainingEndToEndTests
+    {
+        string m_Work;
+        string m_Model;
+
+        static string Python => Environment.GetEnvironmentVariable("TEMPORALIK_PYTHON") ?? "/usr/bin/python3";
+
+        static string Training => Path.Combine(TestData.RepoRoot, "training");
+
+        [OneTimeSetUp]
+        public void TrainTinyModel()
+        {
+            if (TestData.RepoRoot == null) Assert.Ignore("not in a repository checkout");
+            var probe = RunPython(TimeSpan.FromSeconds(60), "-c", "import torch, onnx");
+            if (probe.ExitCode != 0) Assert.Ignore($"{Python} has no torch/onnx (install python3-torch python3-onnx): {probe.Output}");
+
+            m_Work = Path.Combine(Path.GetTempPath(), "temporalik-e2e-" + Guid.NewGuid().ToString("N"));
+            Directory.CreateDirectory(m_Work);
+            // The synthetic fixture stands in for `temporalik dataset build` until the builder lands; the format is the same.
+            foreach (var (name, seed) in new[] { ("train", "0"), ("val", "1") })
+            {
+                var build = RunPython(TimeSpan.FromSeconds(60), Path.Combine(Training, "tests", "synthetic.py"),
+                    Path.Combine(m_Work, name), "--frames", name == "train" ? "3000" : "800", "--layout", "paper", "--seed", seed);
+                Assert.That(build.ExitCode, Is.EqualTo(0), build.Output);
+            }
+            var train = RunPython(TimeSpan.FromSeconds(120), Path.Combine(Training, "train.py"), "--smoke",
+                "--train", Path.Combine(m_Work, "train"), "--val", Path.Combine(m_Work, "val"), "--out", Path.Combine(m_Work, "run"));
+            Assert.That(train.ExitCode, Is.EqualTo(0), train.Output);
+            m_Model = Path.Combine(m_Work, "run", "model.onnx");
+        }
+
+        [OneTimeTearDown]
+        public void RemoveWork()
+        {
+            if (m_Work != null && Directory.Exists(m_Work)) Directory.Delete(m_Work, true);
+        }
+
+        [Test]
+        public void TheExportedModelDescribesItselfInTemporalikMetadata()
+        {
+            using var session = new InferenceSession(m_Model);
+            Assert.That(session.ModelMetadata.CustomMetadataMap.ContainsKey("temporalik"), Is.True);
+            using var meta = JsonDocument.Parse(session.ModelMetadata.CustomMetadataMap["temporalik"]);
+            var root = meta.RootElement;
+            Assert.That(root.GetProperty("format").GetString(), Is.EqualTo("temporalik-model"));
+            Assert.That(root.GetProperty("formatVersion").GetInt32(), Is.EqualTo(1));
+            Assert.That(root.GetProperty("normalization").GetString(), Is.EqualTo("baked"));
+            Assert.That(root.GetProperty("frameRate").GetDouble(), Is.EqualTo(50.0));
+            Assert.That(root.GetProperty("features").GetProperty("name").GetString(), Is.EqualTo("paper"));
+            Assert.That(root.GetProperty("skeleton").GetProperty("joints").GetArrayLength(), Is.EqualTo(21));
+            Assert.That(root.GetProperty("training").GetProperty("epochs").GetInt32(), Is.EqualTo(2));
+
+            using var dataset = JsonDocument.Parse(File.ReadAllText(Path.Combine(m_Work, "train", "dataset.json")));
+            Assert.That(JsonSerializer.Serialize(root.GetProperty("features")),
+                Is.EqualTo(JsonSerializer.Serialize(dataset.RootElement.GetProperty("features"))),
+                "the layout is copied verbatim from dataset.json");
+        }
+
+        [Test]
+        public void TheGraphHasTheContractsInputsAndOutputs()
+        {
+            using var session = new InferenceSession(m_Model);
+            using var meta = JsonDocument.Parse(session.ModelMetadata.CustomMetadataMap["temporalik"]);
+            int layers = meta.RootElement.GetProperty("lstm").GetProperty("layers").GetInt32();
+            int hidden = meta.RootElement.GetProperty("lstm").GetProperty("hidden").GetInt32();
+
+            Assert.That(session.InputMetadata.Keys, Is.EqualTo(new[] { "x", "h0", "c0" }));
+            Assert.That(session.OutputMetadata.Keys, Is.EqualTo(new[] { "y", "hn", "cn" }));
+            Assert.That(session.InputMetadata["x"].Dimensions, Is.EqualTo(new[] { -1, -1, 27 }), "x is [batch, seq, 27]");
+            Assert.That(session.InputMetadata["h0"].Dimensions, Is.EqualTo(new[] { layers, -1, hidden }));
+            Assert.That(session.OutputMetadata["y"].Dimensions, Is.EqualTo(new[] { -1, -1, 129 }));
+            Assert.That(session.OutputMetadata["cn"].Dimensions, Is.EqualTo(new[] { layers, -1, hidden }));
+        }
+
+        [Test]
+        public void OnnxRuntimeReproducesTorchOnTheReferenceInputs()
+        {
+            using var reference = JsonDocument.Parse(File.ReadAllText(Path.Combine(m_Work, "run", "model.reference.json")));
+            var inputs = reference.RootElement.GetProperty("inputs");
+            var expected = reference.RootElement.GetProperty("outputs");
+            float tolerance = reference.RootElement.GetProperty("tolerance").GetSingle();
+
+            using var session = new InferenceSession(m_Model);
+            var names = new[] { "x", "h0", "c0" };
+            var values = names.Select(n => Tensor(inputs.GetProperty(n))).ToArray();
+            try
+            {
+                using var results = session.Run(new RunOptions(), names, values, new[] { "y", "hn", "cn" });
+                var outputNames = new[] { "y", "hn", "cn" };
+                for (int i = 0; i < outputNames.Length; i++)
+                {
+                    var want = expected.GetProperty(outputNames[i]);
+                    var got = results[i].GetTensorDataAsSpan<float>().ToArray();
+                    Assert.That(results[i].GetTensorTypeAndShape().Shape,
+                        Is.EqualTo(want.GetProperty("shape").EnumerateArray().Select(e => e.GetInt64()).ToArray()), outputNames[i]);
+                    Assert.That(got, Is.EqualTo(Floats(want)).Within(tolerance), outputNames[i]);
+                }
+            }
+            finally
+            {
+                foreach (var v in values) v.Dispose();
+            }
+        }
+
+        [Test]
+        public void SteppingFrameByFrameWithCarriedStateMatchesTheWholeSequence()
+        {
+            using var reference = JsonDocument.Parse(File.ReadAllText(Path.Combine(m_Work, "run", "model.reference.json")));
+            var x = reference.RootElement.GetProperty("inputs").GetProperty("x");
+            var shape = x.GetProperty("shape").EnumerateArray().Select(e => (int)e.GetInt64()).ToArray();
+            int seq = shape[1], features = shape[2];
+            var all = Floats(x);
+            var first = all.Take(seq * features).ToArray(); // batch row 0 starts from zero state
+            var wantY = Floats(reference.RootElement.GetProperty("outputs").GetProperty("y"));
+            int outputs = wantY.Length / (shape[0] * seq);
+
+            using var session = new InferenceSession(m_Model);
+            var hShape = session.InputMetadata["h0"].Dimensions.Select(d => d < 0 ? 1L : d).ToArray();
+            var h = new float[hShape.Aggregate(1L, (a, b) => a * b)];
+            var c = new float[h.Length];
+            for (int t = 0; t < seq; t++)
+            {
+                using var xv = OrtValue.CreateTensorValueFromMemory(first.Skip(t * features).Take(features).ToArray(), new long[] { 1, 1, features });
+                using var hv = OrtValue.CreateTensorValueFromMemory(h, hShape);
+                using var cv = OrtValue.CreateTensorValueFromMemory(c, hShape);
+                using var results = session.Run(new RunOptions(), new[] { "x", "h0", "c0" }, new[] { xv, hv, cv }, new[] { "y", "hn", "cn" });
+                var y = results[0].GetTensorDataAsSpan<float>().ToArray();
+                Assert.That(y, Is.EqualTo(wantY.Skip(t * outputs).Take(outputs).ToArray()).Within(1e-4), $"frame {t}");
+                h = results[1].GetTensorDataAsSpan<float>().ToArray();
+                c = results[2].GetTensorDataAsSpan<float>().ToArray();
+            }
+        }
+
+        [Test]
+        public void ThePythonTrainerPassesItsOwnSpecifications()
+        {
+            var run = RunPython(TimeSpan.FromSeconds(180), "-m", "unittest", "discover", "-s", Path.Combine(Training, "tests"));
+            Assert.That(run.ExitCode, Is.EqualTo(0), run.Output);
+        }
+
+        static OrtValue Tensor(JsonElement t) =>
+            OrtValue.CreateTensorValueFromMemory(Floats(t), t.GetProperty("shape").EnumerateArray().Select(e => e.GetInt64()).ToArray());
+
+        static float[] Floats(JsonElement t) => t.GetProperty("data").EnumerateArray().Select(e => e.GetSingle()).ToArray();
+
+        static (int ExitCode, string Output) RunPython(TimeSpan timeout, params string[] args)
+        {
+            var start = new ProcessStartInfo(Python) { RedirectStandardOutput = true, RedirectStandardError = true, UseShellExecute = false };
+            start.ArgumentList.Add("-s");
+            foreach (var a in args) start.ArgumentList.Add(a);
+            try
+            {
+                using var p = Process.Start(start);
+                var stdout = p.StandardOutput.ReadToEndAsync();
+                var stderr = p.StandardError.ReadToEndAsync();
+                if (!p.WaitForExit((int)timeout.TotalMilliseconds))
+                {
+                    p.Kill(true);
+                    return (-1, $"{Python} {string.Join(" ", args)}: timed out after {timeout.TotalSeconds} s");
+                }
+                return (p.ExitCode, stdout.Result + stderr.Result);
+            }
+            catch (System.ComponentModel.Win32Exception e)
+            {
+                return (-1, $"{Python}: {e.Message}");
+            }
+        }
+    }
+}

@@ -1,0 +1,65 @@
+"""Named training configurations. `baseline` is the report's; `default` is what measured best within the time budget."""
+
+import dataclasses
+
+
+@dataclasses.dataclass
+class Config:
+    name: str
+    layers: int = 2
+    hidden: int = 64
+    dropout: float = 0.2
+    window: int = 32            # frames of a window that carry loss
+    burnin: int = 0             # frames run before them, from zero state, without loss
+    batch: int = 512
+    lr: float = 1e-3
+    lr_schedule: str = "constant"   # "constant" or "plateau" (halve on a validation plateau)
+    plateau_patience: int = 3
+    min_lr: float = 3e-5
+    weight_decay: float = 0.0
+    grad_clip: float = 0.0      # max gradient norm; 0 = none
+    input_noise: float = 0.0    # std of gaussian noise on normalised inputs
+    translation: float = 2.0    # online x/z shift, uniform in [-t, t] (units of the worldXZ columns)
+    loss_weights: dict = dataclasses.field(default_factory=dict)  # output entry name or "kind:K" -> weight
+    patience: int = 10          # early stopping: epochs without a better validation loss
+    max_epochs: int = 1000
+    minutes: float = 25.0       # training wall-clock budget (export and loading excluded)
+    epoch_fraction: float = 1.0  # windows per epoch = fraction * training frames / window
+
+    def to_dict(self):
+        return dataclasses.asdict(self)
+
+
+BASELINE = Config(name="baseline")
+
+# Chosen by measurement on the real data set; see training/README.md for the figures.
+DEFAULT = Config(
+    name="default",
+    hidden=128,
+    dropout=0.1,
+    burnin=16,
+    lr_schedule="plateau",
+    grad_clip=1.0,
+    input_noise=0.02,
+)
+
+# A few seconds end to end, for CI: proves the pipeline, not the model.
+SMOKE = Config(
+    name="smoke",
+    hidden=16,
+    dropout=0.0,
+    window=16,
+    batch=32,
+    patience=100,
+    max_epochs=2,
+    minutes=0.25,
+    epoch_fraction=0.5,
+)
+
+CONFIGS = {c.name: c for c in (BASELINE, DEFAULT, SMOKE)}
+
+
+def get(name, **overrides):
+    if name not in CONFIGS:
+        raise ValueError(f"unknown config '{name}' (known: {', '.join(CONFIGS)})")
+    return dataclasses.replace(CONFIGS[name], **{k: v for k, v in overrides.items() if v is not None})

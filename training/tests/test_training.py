@@ -1,0 +1,271 @@
+"""Specifications of the trainer. Run: /usr/bin/python3 -s -m unittest discover -s training/tests -v"""
+
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TRAINING = os.path.dirname(HERE)
+sys.path.insert(0, TRAINING)
+sys.path.insert(0, HERE)
+
+from temporalik_train import threads  # noqa: E402
+
+threads.limit(1)
+
+import onnx  # noqa: E402
+import torch  # noqa: E402
+
+import synthetic  # noqa: E402
+from temporalik_train import configs  # noqa: E402
+from temporalik_train.dataset import DataSet, DataSetError, WorldXZ, merged, normalisation  # noqa: E402
+from temporalik_train.export import attribution, export_model, verify  # noqa: E402
+from temporalik_train.model import TemporalIKNet  # noqa: E402
+from temporalik_train.trainer import WindowBatcher  # noqa: E402
+
+
+def read_json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def write_json(value, path):
+    with open(path, "w") as f:
+        json.dump(value, f)
+
+
+class Fixture(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.dir = os.path.join(cls.tmp.name, "head")
+        cls.paper_dir = os.path.join(cls.tmp.name, "paper")
+        synthetic.generate(cls.dir, frames=3000, layout_name="head-aligned", seed=3)
+        synthetic.generate(cls.paper_dir, frames=3000, layout_name="paper", seed=4)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def copy_with(self, edit_json=None, x=None, y=None):
+        """A broken copy of the head-aligned fixture."""
+        d = tempfile.mkdtemp(dir=self.tmp.name)
+        desc = read_json(os.path.join(self.dir, "dataset.json"))
+        if edit_json:
+            edit_json(desc)
+        write_json(desc, os.path.join(d, "dataset.json"))
+        np.save(os.path.join(d, "x.npy"), np.load(os.path.join(self.dir, "x.npy")) if x is None else x)
+        np.save(os.path.join(d, "y.npy"), np.load(os.path.join(self.dir, "y.npy")) if y is None else y)
+        return d
+
+
+class Windows(Fixture):
+    def test_a_window_never_crosses_a_sequence_boundary(self):
+        ds = DataSet(self.dir)
+        total = 48
+        starts = ds.window_starts(total)
+        seq_of_row = np.repeat(np.arange(len(ds.sequences)), [n for _, n in ds.sequences])
+        self.assertTrue(np.all(seq_of_row[starts] == seq_of_row[starts + total - 1]))
+        self.assertEqual(len(starts), sum(max(0, n - total + 1) for _, n in ds.sequences))
+
+    def test_burn_in_frames_carry_no_loss_except_from_a_recording_start(self):
+        ds = DataSet(self.dir)
+        batcher = WindowBatcher(ds, burnin=8, window=16, translation=0.0, rng=None)
+        first = ds.sequences[1][0]
+        _, _, mask = batcher([first, first + 1])
+        self.assertTrue(torch.all(mask[0] == 1))
+        self.assertTrue(torch.all(mask[1, :8] == 0) and torch.all(mask[1, 8:] == 1))
+
+    def test_translation_shifts_every_world_xz_column_of_a_window_by_one_offset(self):
+        ds = DataSet(self.paper_dir)
+        starts = ds.window_starts(20)[:64:7]
+        plain = WindowBatcher(ds, 0, 20, 0.0, None)(starts)
+        moved = WindowBatcher(ds, 0, 20, 2.0, np.random.default_rng(0))(starts)
+        dx, dy = (moved[0] - plain[0]).numpy(), (moved[1] - plain[1]).numpy()
+        wx = ds.world_xz
+        offset_x, offset_z = dx[:, :1, wx.input[0, 0]], dx[:, :1, wx.input[0, 1]]
+        self.assertGreater(np.abs(offset_x).max(), 0.1)
+        for cols, delta in ((wx.input, dx), (wx.output, dy)):
+            np.testing.assert_allclose(delta[:, :, cols[:, 0]], np.broadcast_to(offset_x[..., None], delta[:, :, cols[:, 0]].shape), atol=1e-5)
+            np.testing.assert_allclose(delta[:, :, cols[:, 1]], np.broadcast_to(offset_z[..., None], delta[:, :, cols[:, 1]].shape), atol=1e-5)
+        untouched_in = np.setdiff1d(np.arange(ds.input_size), wx.input.ravel())
+        untouched_out = np.setdiff1d(np.arange(ds.output_size), wx.output.ravel())
+        self.assertEqual(np.abs(dx[:, :, untouched_in]).max(), 0.0)
+        self.assertEqual(np.abs(dy[:, :, untouched_out]).max(), 0.0)
+
+    def test_the_head_aligned_layout_is_never_translated(self):
+        ds = DataSet(self.dir)
+        self.assertTrue(ds.world_xz.empty)
+        self.assertEqual(WindowBatcher(ds, 0, 16, 2.0, np.random.default_rng(0)).translation, 0.0)
+
+    def test_merged_sets_keep_their_sequence_boundaries(self):
+        a, b = DataSet(self.dir), DataSet(self.dir)
+        m = merged([a, b])
+        self.assertEqual(m.frames, 2 * a.frames)
+        self.assertEqual(m.sequences[len(a.sequences)], (a.frames, a.sequences[0][1]))
+
+
+class WorldXZForms(unittest.TestCase):
+    def test_flat_pair_and_axis_forms_mean_the_same_columns(self):
+        flat = WorldXZ.parse({"input": [0, 2, 9, 11], "output": [0, 2]}, 27, 129, "t")
+        pairs = WorldXZ.parse({"input": [[0, 2], [9, 11]], "output": [[0, 2]]}, 27, 129, "t")
+        axes = WorldXZ.parse({"input": {"x": [0, 9], "z": [2, 11]}, "output": {"x": [0], "z": [2]}}, 27, 129, "t")
+        for w in (pairs, axes):
+            np.testing.assert_array_equal(w.input, flat.input)
+            np.testing.assert_array_equal(w.output, flat.output)
+        self.assertTrue(WorldXZ.parse([], 27, 129, "t").empty)
+        self.assertTrue(WorldXZ.parse({"input": [], "output": []}, 27, 129, "t").empty)
+
+    def test_odd_or_out_of_range_columns_are_refused(self):
+        with self.assertRaisesRegex(DataSetError, "odd length"):
+            WorldXZ.parse({"input": [0, 2, 9]}, 27, 129, "set/dataset.json")
+        with self.assertRaisesRegex(DataSetError, "outside 0..26"):
+            WorldXZ.parse({"input": [0, 27]}, 27, 129, "set/dataset.json")
+
+
+class BadDataSets(Fixture):
+    def test_frames_that_differ_between_x_and_y_are_named(self):
+        y = np.load(os.path.join(self.dir, "y.npy"))[:-1]
+        with self.assertRaisesRegex(DataSetError, "x.npy has 3000 frames but y.npy has 2999"):
+            DataSet(self.copy_with(y=y))
+
+    def test_sequences_must_cover_the_rows_in_order(self):
+        def gap(d):
+            d["sequences"][1]["start"] += 1
+        with self.assertRaisesRegex(DataSetError, r"sequences\[1\].*expected start"):
+            DataSet(self.copy_with(gap))
+
+    def test_non_finite_values_are_located(self):
+        x = np.load(os.path.join(self.dir, "x.npy"))
+        x[17, 4] = np.nan
+        with self.assertRaisesRegex(DataSetError, "x.npy: 1 non-finite values, first at row 17 column 4"):
+            DataSet(self.copy_with(x=x))
+
+    def test_float64_arrays_are_refused(self):
+        x = np.load(os.path.join(self.dir, "x.npy")).astype(np.float64)
+        with self.assertRaisesRegex(DataSetError, "dtype float64, expected float32"):
+            DataSet(self.copy_with(x=x))
+
+    def test_a_layout_that_does_not_cover_the_columns_is_refused(self):
+        def shrink(d):
+            d["features"]["output"].pop()
+        with self.assertRaisesRegex(DataSetError, "features.output covers 123 columns but outputSize is 129"):
+            DataSet(self.copy_with(shrink))
+
+    def test_an_unknown_format_version_is_refused(self):
+        def bump(d):
+            d["formatVersion"] = 2
+        with self.assertRaisesRegex(DataSetError, "formatVersion 2 is not supported"):
+            DataSet(self.copy_with(bump))
+
+
+class Network(Fixture):
+    def test_normalisation_is_inside_the_graph(self):
+        ds = DataSet(self.dir)
+        stats = normalisation(ds)
+        net = TemporalIKNet(ds.input_size, ds.output_size, 2, 8, 0.0, *stats).eval()
+        x = torch.from_numpy(ds.x[None, :20])
+        h0, c0 = net.zero_state(1)
+        y, _, _ = net(x, h0, c0)
+        yn, _, _ = net.core((x - torch.from_numpy(stats[0])) / torch.from_numpy(stats[1]))
+        expected = yn * torch.from_numpy(stats[3]) + torch.from_numpy(stats[2])
+        torch.testing.assert_close(y, expected, atol=1e-5, rtol=1e-5)
+
+    def test_stepping_with_carried_state_equals_the_whole_sequence(self):
+        net = TemporalIKNet(5, 3, 2, 8).eval()
+        x = torch.randn(1, 30, 5)
+        h, c = net.zero_state(1)
+        whole, hn, cn = net(x, h, c)
+        steps = []
+        for t in range(30):
+            y, h, c = net(x[:, t:t + 1], h, c)
+            steps.append(y)
+        torch.testing.assert_close(torch.cat(steps, 1), whole, atol=1e-5, rtol=1e-5)
+        torch.testing.assert_close(h, hn, atol=1e-5, rtol=1e-5)
+
+
+class Export(Fixture):
+    def test_the_graph_and_metadata_follow_the_model_format(self):
+        ds = DataSet(self.paper_dir)
+        net = TemporalIKNet(ds.input_size, ds.output_size, 2, 12, 0.0, *normalisation(ds))
+        layout = {"frameRate": ds.frame_rate, "features": ds.features, "skeleton": ds.skeleton}
+        path = os.path.join(self.tmp.name, "m", "model.onnx")
+        info = export_model(net, layout, {"epochs": 0}, {"cmu/01_01.bvh cmu", "accad/female1.bvh accad"}, path,
+                            reference_x=ds.x)
+        model = verify(path, ds.input_size, ds.output_size, 2, 12)
+        self.assertEqual(model.opset_import[0].version, 17)
+        meta = json.loads({p.key: p.value for p in model.metadata_props}["temporalik"])
+        self.assertEqual(meta["format"], "temporalik-model")
+        self.assertEqual(meta["formatVersion"], 1)
+        self.assertEqual(meta["frameRate"], 50.0)
+        self.assertEqual(meta["features"], ds.features)
+        self.assertEqual(meta["skeleton"], ds.skeleton)
+        self.assertEqual(meta["lstm"], {"layers": 2, "hidden": 12})
+        self.assertEqual(meta["normalization"], "baked")
+        self.assertEqual(meta["metrics"], {})
+        self.assertIn("mocap.cs.cmu.edu", meta["license"])
+        self.assertIn("CC BY 3.0", meta["license"])
+        self.assertEqual(info["bytes"], os.path.getsize(path))
+
+    def test_the_reference_file_holds_torch_outputs_for_its_inputs(self):
+        net = TemporalIKNet(5, 7, 2, 6)
+        layout = {"frameRate": 50.0, "features": {"name": "t"}, "skeleton": {}}
+        path = os.path.join(self.tmp.name, "r", "model.onnx")
+        info = export_model(net, layout, {}, set(), path, reference_x=np.random.rand(40, 5).astype(np.float32))
+        ref = read_json(info["reference"])
+        t = {k: torch.tensor(v["data"]).reshape(v["shape"]) for k, v in ref["inputs"].items()}
+        y, hn, cn = net.eval()(t["x"], t["h0"], t["c0"])
+        self.assertEqual(ref["outputs"]["y"]["shape"], [2, 12, 7])
+        self.assertEqual(ref["inputs"]["h0"]["shape"], [2, 2, 6])
+        self.assertGreater(float(t["h0"][:, 1].abs().max()), 0.0)
+        torch.testing.assert_close(torch.tensor(ref["outputs"]["y"]["data"]).reshape(2, 12, 7), y)
+
+    def test_attribution_credits_only_the_libraries_in_the_data(self):
+        text, credits = attribution({"cmu-train/01_01.bvh motionbuilder"})
+        self.assertEqual([c["id"] for c in credits], ["cmu"])
+        self.assertNotIn("ACCAD", text)
+
+
+class EndToEnd(Fixture):
+    def test_smoke_trains_and_exports_within_thirty_seconds(self):
+        out = os.path.join(self.tmp.name, "smoke")
+        t = time.time()
+        r = subprocess.run([sys.executable, "-s", os.path.join(TRAINING, "train.py"), "--smoke",
+                            "--train", self.paper_dir, "--val", self.paper_dir, "--out", out],
+                           capture_output=True, text=True, timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertLess(time.time() - t, 30)
+        for f in ("model.onnx", "model.reference.json", "log.csv", "summary.json", "checkpoint-best.pt"):
+            self.assertTrue(os.path.isfile(os.path.join(out, f)), f)
+        summary = read_json(os.path.join(out, "summary.json"))
+        self.assertEqual(summary["epochs"], configs.SMOKE.max_epochs)
+        self.assertIn("paper", summary["losses"]["val"])
+        self.assertIn("epoch   1", r.stdout)
+
+    def test_an_untrained_model_is_exported_from_a_layout_alone(self):
+        out = os.path.join(self.tmp.name, "untrained", "model.onnx")
+        r = subprocess.run([sys.executable, "-s", os.path.join(TRAINING, "export.py"), "--untrained", "--layout",
+                            os.path.join(self.dir, "dataset.json"), "--hidden", "8", "--out", out],
+                           capture_output=True, text=True, timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        model = verify(out, 35, 129, 2, 8)
+        meta = json.loads(model.metadata_props[0].value)
+        self.assertTrue(meta["training"]["untrained"])
+        self.assertEqual(meta["features"]["name"], "head-aligned")
+
+    def test_a_layout_mismatch_between_train_and_val_is_refused(self):
+        r = subprocess.run([sys.executable, "-s", os.path.join(TRAINING, "train.py"), "--smoke",
+                            "--train", self.paper_dir, "--val", self.dir, "--out",
+                            os.path.join(self.tmp.name, "mismatch")], capture_output=True, text=True, timeout=120)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("differ from the training set", r.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,58 @@
+#!/usr/bin/python3 -s
+"""Trains a Temporal IK model on data sets built by `temporalik dataset build` and exports it to ONNX.
+
+    /usr/bin/python3 -s training/train.py --train DIR --val DIR [--val DIR2] --out DIR --config default
+    /usr/bin/python3 -s training/train.py --smoke --train DIR --val DIR --out DIR   # seconds, for CI
+See training/README.md."""
+
+import argparse
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+
+def parse(argv):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--train", action="append", required=True, metavar="DIR",
+                   help="training data set folder (x.npy, y.npy, dataset.json); repeat to join several")
+    p.add_argument("--val", action="append", default=[], metavar="DIR",
+                   help="held-out data set folder, scored every epoch; repeat for several")
+    p.add_argument("--out", required=True, metavar="DIR", help="run folder: log.csv, checkpoints, model.onnx")
+    p.add_argument("--config", default="default", help="baseline (the report's), default, or smoke")
+    p.add_argument("--smoke", action="store_true", help="same as --config smoke: a few seconds, for CI")
+    p.add_argument("--minutes", type=float, help="training time budget (default: the config's)")
+    p.add_argument("--epochs", type=int, help="maximum epochs (default: the config's)")
+    p.add_argument("--patience", type=int, help="early stopping patience in epochs (default: the config's)")
+    p.add_argument("--layers", type=int)
+    p.add_argument("--hidden", type=int)
+    p.add_argument("--window", type=int, help="frames per window that carry loss")
+    p.add_argument("--burnin", type=int, help="frames run before the loss window, without loss")
+    p.add_argument("--batch", type=int)
+    p.add_argument("--lr", type=float)
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--threads", type=int, default=int(os.environ.get("TEMPORALIK_THREADS", "1")),
+                   help="torch threads per process (default 1; the machine is shared)")
+    p.add_argument("--resume", action="store_true", help="continue from OUT/checkpoint-last.pt")
+    a = p.parse_args(argv)
+    if a.smoke:
+        a.config = "smoke"
+    return a
+
+
+def main(argv=None):
+    args = parse(sys.argv[1:] if argv is None else argv)
+    from temporalik_train import threads
+    threads.limit(args.threads)
+    from temporalik_train.dataset import DataSetError
+    from temporalik_train.trainer import train
+    try:
+        train(args)
+    except DataSetError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
