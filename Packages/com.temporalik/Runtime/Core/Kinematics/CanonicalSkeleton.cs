@@ -1,4 +1,6 @@
+using System;
 using System.Collections.Generic;
+using System.Numerics;
 
 namespace TemporalIK.Core.Kinematics
 {
@@ -42,5 +44,13 @@ namespace TemporalIK.Core.Kinematics
             RightUpLeg, RightLeg, RightFoot, RightToeBase,
             LeftUpLeg, LeftLeg, LeftFoot, LeftToeBase,
         };
+
+        /// <summary>The canonical hierarchy with the given rest offsets (one per joint, in the order above, runtime space).</summary>
+        public static Skeleton Create(IReadOnlyList<Vector3> restOffsets)
+        {
+            if (restOffsets == null || restOffsets.Count != JointCount)
+                throw new ArgumentException($"the canonical skeleton needs {JointCount} rest offsets", nameof(restOffsets));
+            return new Skeleton(JointNames, Parents, restOffsets);
+        }
     }
 }
