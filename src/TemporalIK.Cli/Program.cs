@@ -19,6 +19,8 @@ namespace TemporalIK.Cli
             var root = new RootCommand("Temporal IK: full-body poses from head and hand tracking, headless.");
             root.Subcommands.Add(BvhCommands.Create());
             root.Subcommands.Add(BenchCommand.Create());
+            root.Subcommands.Add(DatasetCommands.Create());
+            root.Subcommands.Add(SynthCommand.Create());
             return root;
         }
     }

@@ -1,0 +1,159 @@
+using System;
+using System.CommandLine;
+using System.IO;
+using System.Linq;
+using Spectre.Console;
+using TemporalIK.Cli.Dataset;
+using TemporalIK.Core.Features;
+using TemporalIK.Core.Serialization;
+using TemporalIK.Core.Tracking;
+
+namespace TemporalIK.Cli.Commands
+{
+    /// <summary><c>temporalik dataset build</c>: training data from BVH folders (Documentation~/model-format.md).</summary>
+    public static class DatasetCommands
+    {
+        public static Command Create()
+        {
+            var dataset = new Command("dataset", "Build training data sets from motion capture.");
+            dataset.Subcommands.Add(CreateBuild());
+            return dataset;
+        }
+
+        static Command CreateBuild()
+        {
+            var inputs = new Argument<string[]>("inputs") { Description = "BVH folders (searched recursively) or files", Arity = ArgumentArity.OneOrMore };
+            var output = new Option<string>("--output", "-o") { Description = "Output folder for x.npy, y.npy, dataset.json", Required = true };
+            var fps = new Option<double>("--fps") { Description = "Model tick rate in Hz", DefaultValueFactory = _ => 50 };
+            var mirror = new Option<bool>("--mirror") { Description = "Add the left/right mirror image of every sequence" };
+            var yawCopies = new Option<int>("--yaw-copies") { Description = "Extra copies per take, each with a random root yaw and a varied body (scale, bone lengths)", DefaultValueFactory = _ => 0 };
+            var seed = new Option<int>("--seed") { Description = "Random seed of the augmentation", DefaultValueFactory = _ => 1 };
+            var features = new Option<string>("--features") { Description = "Feature configuration: " + string.Join(" | ", FeatureSetFactory.Names), DefaultValueFactory = _ => FeatureSetFactory.DefaultName };
+            features.AcceptOnlyFromAmong(FeatureSetFactory.Names.ToArray());
+            var offsets = new Option<string>("--device-offsets") { Description = "JSON file of device offsets from the Head/LeftHand/RightHand joints (default: none)" };
+            var scale = new Option<string>("--scale") { Description = "Overall body scale range of yaw copies, MIN:MAX", DefaultValueFactory = _ => "0.85:1.15" };
+            var boneScale = new Option<float>("--bone-scale") { Description = "Largest relative bone length change of yaw copies", DefaultValueFactory = _ => 0.05f };
+            var minFrames = new Option<int>("--min-frames") { Description = "Drop sequences shorter than this many ticks", DefaultValueFactory = _ => 32 };
+            var jobs = new Option<int>("--jobs") { Description = "Files processed at once", DefaultValueFactory = _ => Environment.ProcessorCount };
+            var strict = new Option<bool>("--strict") { Description = "Fail (write nothing) if any file cannot be used" };
+            var json = new Option<bool>("--json") { Description = "Print the summary as JSON instead of tables" };
+
+            var cmd = new Command("build", "Synthesise trackers from BVH motion, encode features and targets, write .npy arrays and dataset.json.");
+            cmd.Arguments.Add(inputs);
+            foreach (var o in new Option[] { output, fps, mirror, yawCopies, seed, features, offsets, scale, boneScale, minFrames, jobs, strict, json })
+                cmd.Options.Add(o);
+            cmd.SetAction(parse =>
+            {
+                var options = new DatasetOptions
+                {
+                    Inputs = parse.GetValue(inputs),
+                    Output = parse.GetValue(output),
+                    FrameRate = parse.GetValue(fps),
+                    Mirror = parse.GetValue(mirror),
+                    YawCopies = parse.GetValue(yawCopies),
+                    Seed = parse.GetValue(seed),
+                    Features = parse.GetValue(features),
+                    BoneScale = parse.GetValue(boneScale),
+                    MinFrames = parse.GetValue(minFrames),
+                    Jobs = parse.GetValue(jobs),
+                    Strict = parse.GetValue(strict),
+                    CommandLine = "temporalik " + string.Join(" ", Environment.GetCommandLineArgs().Skip(1)),
+                };
+                try
+                {
+                    var range = parse.GetValue(scale).Split(':');
+                    if (range.Length != 2 || !float.TryParse(range[0], out float lo) || !float.TryParse(range[1], out float hi))
+                        throw new ArgumentException($"--scale expects MIN:MAX, e.g. 0.85:1.15, found '{parse.GetValue(scale)}'");
+                    options.ScaleMin = lo;
+                    options.ScaleMax = hi;
+                    var offsetsPath = parse.GetValue(offsets);
+                    if (offsetsPath != null) options.DeviceOffsets = DeviceOffsets.ReadFile(offsetsPath);
+                    return Run(options, parse.GetValue(json));
+                }
+                catch (Exception e) when (e is ArgumentException || e is JsonFormatException || e is IOException)
+                {
+                    Console.Error.WriteLine("error: " + e.Message);
+                    return 2;
+                }
+            });
+            return cmd;
+        }
+
+        static int Run(DatasetOptions options, bool json)
+        {
+            var builder = new DatasetBuilder(options);
+            int total = DatasetBuilder.FindSources(options.Inputs).Count;
+            DatasetBuilder.Result result = null;
+            if (json || Console.IsOutputRedirected)
+            {
+                result = builder.Build();
+            }
+            else
+            {
+                AnsiConsole.Progress()
+                    .Columns(new TaskDescriptionColumn(), new ProgressBarColumn(), new PercentageColumn(), new ElapsedTimeColumn(), new RemainingTimeColumn())
+                    .Start(ctx =>
+                    {
+                        var task = ctx.AddTask($"{total} BVH files", maxValue: total);
+                        var gate = new object();
+                        result = builder.Build(file =>
+                        {
+                            lock (gate) task.Increment(1);
+                        });
+                    });
+            }
+
+            if (json) Console.WriteLine(Summary(result, options).ToJson());
+            else Print(result, options);
+            if (!result.Written) return 1;
+            return 0;
+        }
+
+        static JsonValue Summary(DatasetBuilder.Result result, DatasetOptions options)
+        {
+            var issues = JsonValue.NewArray();
+            foreach (var i in result.Issues) issues.Add(i.ToJson());
+            return JsonValue.NewObject()
+                .Set("output", options.Output)
+                .Set("written", result.Written)
+                .Set("files", result.Files.Count)
+                .Set("rejectedFiles", result.RejectedFiles)
+                .Set("sequences", result.Files.Sum(f => f.Sequences.Count))
+                .Set("frames", (double)result.Rows)
+                .Set("inputSize", result.InputSize)
+                .Set("outputSize", result.OutputSize)
+                .Set("bytes", (double)result.Bytes)
+                .Set("seconds", Math.Round(result.Seconds, 2))
+                .Set("issues", issues);
+        }
+
+        static void Print(DatasetBuilder.Result result, DatasetOptions options)
+        {
+            if (result.Issues.Count > 0)
+            {
+                var table = new Table().Border(TableBorder.Rounded).Title("Issues found in the data");
+                table.AddColumn("file");
+                table.AddColumn("kind");
+                table.AddColumn(new TableColumn("frame").RightAligned());
+                table.AddColumn("what");
+                table.AddColumn("done");
+                foreach (var i in result.Issues)
+                    table.AddRow(Markup.Escape(i.Source), Markup.Escape(i.Kind), i.Frame >= 0 ? i.Frame.ToString() : "", Markup.Escape(i.Message), Markup.Escape(i.Action));
+                AnsiConsole.Write(table);
+            }
+            var rigs = result.Files.Where(f => !f.Rejected).GroupBy(f => f.Rig).Select(g => $"{g.Key} {g.Count()}");
+            double minutes = result.Rows / options.FrameRate / 60;
+            var summary = new Table().Border(TableBorder.Rounded).HideHeaders();
+            summary.AddColumn("");
+            summary.AddColumn("");
+            summary.AddRow("files", $"{result.Files.Count - result.RejectedFiles} used ({string.Join(", ", rigs)}), {result.RejectedFiles} rejected");
+            summary.AddRow("sequences", result.Files.Sum(f => f.Sequences.Count).ToString());
+            summary.AddRow("frames", $"{result.Rows:N0} at {options.FrameRate:0.##} Hz ({minutes:0.0} min)");
+            summary.AddRow("features", $"{options.Features}: {result.InputSize} inputs, {result.OutputSize} outputs");
+            summary.AddRow("augmentation", $"{options.YawCopies} yaw copies{(options.Mirror ? ", mirrored" : "")}");
+            summary.AddRow("time", $"{result.Seconds:0.0} s");
+            summary.AddRow("output", result.Written ? $"{Markup.Escape(options.Output)} ({result.Bytes / 1048576.0:0.0} MiB)" : "[red]nothing written[/]" + (options.Strict && result.RejectedFiles > 0 ? " (--strict and rejected files)" : " (no usable motion)"));
+            AnsiConsole.Write(summary);
+        }
+    }
+}

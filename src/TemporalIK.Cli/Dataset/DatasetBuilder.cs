@@ -1,0 +1,488 @@
+using System;
+using System.Collections.Generic;
+using System.Diagnostics;
+using System.Globalization;
+using System.IO;
+using System.Linq;
+using System.Numerics;
+using System.Threading;
+using System.Threading.Tasks;
+using TemporalIK.Core.Bvh;
+using TemporalIK.Core.Features;
+using TemporalIK.Core.Kinematics;
+using TemporalIK.Core.Retargeting;
+using TemporalIK.Core.Serialization;
+using TemporalIK.Core.Tracking;
+
+namespace TemporalIK.Cli.Dataset
+{
+    /// <summary>
+    /// Builds a training data set (Documentation~/model-format.md) from BVH files: canonical motion at the model's
+    /// rate, glitches repaired or split and reported, offline augmentation (yaw copies with varied bodies, mirroring),
+    /// tracker poses synthesised by FK, and the runtime's own feature code for inputs and targets.
+    /// Files are processed in parallel; the output depends only on the inputs and options, not on the schedule.
+    /// </summary>
+    public sealed class DatasetBuilder
+    {
+        public const int FormatVersion = 1;
+        public const string InputsFile = "x.npy";
+        public const string TargetsFile = "y.npy";
+        public const string DescriptionFile = "dataset.json";
+
+        static readonly int[] s_FootJoints = { CanonicalSkeleton.LeftFoot, CanonicalSkeleton.LeftToeBase, CanonicalSkeleton.RightFoot, CanonicalSkeleton.RightToeBase };
+
+        readonly DatasetOptions m_Options;
+        readonly IFeatureSet m_Layout;
+
+        public DatasetBuilder(DatasetOptions options)
+        {
+            m_Options = options ?? throw new ArgumentNullException(nameof(options));
+            m_Layout = FeatureSetFactory.Create(options.Features);
+            if (!(options.FrameRate > 0)) throw new ArgumentException($"the frame rate must be positive, found {options.FrameRate}");
+            if (options.YawCopies < 0) throw new ArgumentException($"--yaw-copies must be 0 or more, found {options.YawCopies}");
+            if (!(options.ScaleMin > 0) || options.ScaleMax < options.ScaleMin) throw new ArgumentException($"the scale range {options.ScaleMin}..{options.ScaleMax} is not a positive range");
+            if (!(options.BoneScale >= 0) || options.BoneScale >= 0.5f) throw new ArgumentException($"the bone scale must be in [0, 0.5), found {options.BoneScale}");
+        }
+
+        /// <summary>One input BVH file: its path and its name in the data set (relative to its input folder's parent).</summary>
+        public readonly struct SourceFile
+        {
+            public SourceFile(string path, string name)
+            {
+                Path = path;
+                Name = name;
+            }
+
+            public string Path { get; }
+
+            public string Name { get; }
+        }
+
+        /// <summary>One sequence of rows, as dataset.json lists it.</summary>
+        public sealed class Sequence
+        {
+            public string Source { get; set; }
+            public string Rig { get; set; }
+            public int Segment { get; set; }
+            public int SourceStart { get; set; }
+            public int SourceEnd { get; set; }
+            public long Start { get; set; }
+            public int Length { get; set; }
+            public float BodySize { get; set; }
+            public bool Mirrored { get; set; }
+            public double YawDegrees { get; set; }
+            public float Scale { get; set; }
+            internal float[] Inputs;
+            internal float[] Targets;
+        }
+
+        /// <summary>What one file gave.</summary>
+        public sealed class FileResult
+        {
+            public SourceFile File { get; set; }
+            public string Rig { get; set; }
+            public double SourceFrameRate { get; set; }
+            public int SourceFrames { get; set; }
+            public bool Rejected { get; set; }
+            public List<Sequence> Sequences { get; } = new List<Sequence>();
+            public List<DatasetIssue> Issues { get; } = new List<DatasetIssue>();
+            public int Rows => Sequences.Sum(s => s.Length);
+            internal Skeleton Skeleton;
+        }
+
+        /// <summary>The outcome of <see cref="Build"/>.</summary>
+        public sealed class Result
+        {
+            public IReadOnlyList<FileResult> Files { get; set; }
+            public long Rows { get; set; }
+            public int InputSize { get; set; }
+            public int OutputSize { get; set; }
+            public IReadOnlyList<DatasetIssue> Issues { get; set; }
+            public int RejectedFiles { get; set; }
+            /// <summary>False when --strict refused to write because of rejected files, or nothing was usable.</summary>
+            public bool Written { get; set; }
+            public double Seconds { get; set; }
+            public long Bytes { get; set; }
+        }
+
+        /// <summary>The BVH files of the inputs (folders searched recursively), in a stable order.</summary>
+        public static List<SourceFile> FindSources(IEnumerable<string> inputs)
+        {
+            var files = new List<SourceFile>();
+            foreach (var input in inputs)
+            {
+                var full = Path.GetFullPath(input);
+                if (Directory.Exists(full))
+                {
+                    var trimmed = full.TrimEnd(Path.DirectorySeparatorChar, Path.AltDirectorySeparatorChar);
+                    var parent = Path.GetDirectoryName(trimmed) ?? trimmed;
+                    var found = Directory.GetFiles(trimmed, "*.bvh", SearchOption.AllDirectories);
+                    Array.Sort(found, StringComparer.Ordinal);
+                    if (found.Length == 0) throw new ArgumentException($"input folder '{input}' holds no .bvh files");
+                    foreach (var f in found) files.Add(new SourceFile(f, Path.GetRelativePath(parent, f).Replace('\\', '/')));
+                }
+                else if (File.Exists(full))
+                {
+                    var folder = Path.GetFileName(Path.GetDirectoryName(full));
+                    files.Add(new SourceFile(full, string.IsNullOrEmpty(folder) ? Path.GetFileName(full) : folder + "/" + Path.GetFileName(full)));
+                }
+                else throw new ArgumentException($"input '{input}' is neither a folder nor a file");
+            }
+            var duplicate = files.GroupBy(f => f.Name, StringComparer.Ordinal).FirstOrDefault(g => g.Count() > 1);
+            if (duplicate != null) throw new ArgumentException($"two inputs are both named '{duplicate.Key}' in the data set; give each folder once");
+            return files;
+        }
+
+        /// <summary>
+        /// Processes every file (in parallel, <see cref="DatasetOptions.Jobs"/> at once), then writes the arrays and the
+        /// description unless --strict found unusable files. <paramref name="onFile"/> is called once per file, from any thread.
+        /// </summary>
+        public Result Build(Action<FileResult> onFile = null)
+        {
+            var clock = Stopwatch.StartNew();
+            var sources = FindSources(m_Options.Inputs);
+            var results = new FileResult[sources.Count];
+            var parallel = new ParallelOptions { MaxDegreeOfParallelism = Math.Max(1, m_Options.Jobs) };
+            Parallel.For(0, sources.Count, parallel, i =>
+            {
+                results[i] = ProcessFile(sources[i]);
+                onFile?.Invoke(results[i]);
+            });
+
+            var issues = results.SelectMany(r => r.Issues).ToList();
+            var result = new Result
+            {
+                Files = results,
+                InputSize = m_Layout.InputSize,
+                OutputSize = m_Layout.OutputSize,
+                Issues = issues,
+                RejectedFiles = results.Count(r => r.Rejected),
+                Rows = results.Sum(r => (long)r.Rows),
+            };
+            if ((m_Options.Strict && result.RejectedFiles > 0) || result.Rows == 0)
+            {
+                result.Seconds = clock.Elapsed.TotalSeconds;
+                return result;
+            }
+            result.Bytes = Write(results);
+            result.Written = true;
+            result.Seconds = clock.Elapsed.TotalSeconds;
+            return result;
+        }
+
+        /// <summary>Loads, repairs, splits, augments and encodes one file; never throws for a bad file (it is rejected instead).</summary>
+        public FileResult ProcessFile(SourceFile file)
+        {
+            var result = new FileResult { File = file };
+            SkeletalMotion motion;
+            RigProfile rig;
+            try
+            {
+                var document = BvhReader.Read(file.Path);
+                motion = CanonicalMotionLoader.Load(document, out rig);
+            }
+            catch (Exception e) when (!(e is OutOfMemoryException))
+            {
+                var message = e.Message.Contains(Path.GetFileName(file.Path), StringComparison.Ordinal) ? e.Message : $"{file.Path}: {e.Message}";
+                result.Issues.Add(new DatasetIssue(file.Name, DatasetIssue.Rejected, -1, message, "skipped the file"));
+                result.Rejected = true;
+                return result;
+            }
+            result.Rig = rig.Name;
+            result.SourceFrameRate = motion.FrameRate;
+            result.SourceFrames = motion.FrameCount;
+            result.Skeleton = motion.Skeleton;
+            int fileFrame = rig.DropFirstFrame ? 1 : 0; // imported frame i is file frame i + fileFrame
+
+            if (motion.FrameCount < 2)
+            {
+                Reject(result, $"{file.Path}: {motion.FrameCount} frame(s) of motion; expected a take of at least {m_Options.MinFrames} frames at {m_Options.FrameRate:0.##} Hz");
+                return result;
+            }
+
+            // Glitches first, at the source rate where they are single frames.
+            var cuts = new List<int>();
+            foreach (var jump in RootJumps.Find(motion, m_Options.JumpSpeed))
+            {
+                if (jump.IsSpike)
+                {
+                    MotionEdits.Interpolate(motion, jump.Frame - 1, jump.End);
+                    result.Issues.Add(new DatasetIssue(file.Name, DatasetIssue.RootJump, jump.Frame + fileFrame,
+                        $"the root jumps at {jump.Speed:0.0} m/s and comes back at frame {jump.End + fileFrame}",
+                        $"interpolated the pose over frames {jump.Frame + fileFrame}-{jump.End - 1 + fileFrame}"));
+                }
+                else
+                {
+                    cuts.Add(jump.Frame);
+                    result.Issues.Add(new DatasetIssue(file.Name, DatasetIssue.RootJump, jump.Frame + fileFrame,
+                        $"the root jumps at {jump.Speed:0.0} m/s and does not come back", "split the take there"));
+                }
+            }
+            LiftAboveFloor(motion, result, fileFrame);
+
+            var random = new Random(SeedFor(file.Name));
+            var set = FeatureSetFactory.Create(m_Options.Features);
+            var synthesizer = new TrackerSynthesizer(m_Options.DeviceOffsets);
+            var pose = new CanonicalPose(motion.Skeleton);
+            cuts.Add(motion.FrameCount);
+            int segmentStart = 0, segment = 0;
+            foreach (int cut in cuts)
+            {
+                int start = segmentStart;
+                segmentStart = cut;
+                if (cut - start < 2)
+                {
+                    if (cut - start > 0) result.Issues.Add(TooShort(file.Name, start, cut, fileFrame, cut - start));
+                    continue;
+                }
+                var piece = MotionEdits.Slice(motion, start, cut - start);
+                var resampled = Math.Abs(piece.FrameRate - m_Options.FrameRate) < 1e-9 ? piece : MotionResampler.Resample(piece, m_Options.FrameRate);
+                if (resampled.FrameCount < m_Options.MinFrames)
+                {
+                    result.Issues.Add(TooShort(file.Name, start, cut, fileFrame, resampled.FrameCount));
+                    continue;
+                }
+                AddVariants(result, resampled, rig.Name, segment++, start + fileFrame, cut + fileFrame, random, set, synthesizer, pose);
+            }
+            if (result.Sequences.Count == 0)
+                Reject(result, $"{file.Path}: no stretch of the take is at least {m_Options.MinFrames} frames long at {m_Options.FrameRate:0.##} Hz");
+            return result;
+        }
+
+        void Reject(FileResult result, string message)
+        {
+            result.Issues.Add(new DatasetIssue(result.File.Name, DatasetIssue.Rejected, -1, message, "skipped the file"));
+            result.Rejected = true;
+            result.Sequences.Clear();
+        }
+
+        DatasetIssue TooShort(string source, int start, int end, int fileFrame, int ticks) =>
+            new DatasetIssue(source, DatasetIssue.TooShort, start + fileFrame,
+                $"frames {start + fileFrame}-{end - 1 + fileFrame} make {ticks} tick(s) at {m_Options.FrameRate:0.##} Hz, fewer than {m_Options.MinFrames}",
+                "dropped them");
+
+        /// <summary>Lifts a take whose feet go below the floor so its lowest foot joint sits at y = 0 (data/README: Daz takes).</summary>
+        void LiftAboveFloor(SkeletalMotion motion, FileResult result, int fileFrame)
+        {
+            var positions = new Vector3[motion.Skeleton.JointCount];
+            var rotations = new Quaternion[motion.Skeleton.JointCount];
+            float lowest = float.MaxValue;
+            int lowestFrame = 0;
+            for (int f = 0; f < motion.FrameCount; f++)
+            {
+                ForwardKinematics.Compute(motion, f, positions, rotations);
+                foreach (int j in s_FootJoints)
+                {
+                    if (positions[j].Y < lowest)
+                    {
+                        lowest = positions[j].Y;
+                        lowestFrame = f;
+                    }
+                }
+            }
+            if (lowest < -m_Options.FloorTolerance)
+            {
+                MotionEdits.Lift(motion, -lowest);
+                result.Issues.Add(new DatasetIssue(result.File.Name, DatasetIssue.BelowFloor, lowestFrame + fileFrame,
+                    $"the feet go {-lowest * 100:0.0} cm below the floor", $"lifted the take {-lowest * 100:0.0} cm"));
+            }
+        }
+
+        void AddVariants(FileResult result, SkeletalMotion motion, string rig, int segment, int sourceStart, int sourceEnd,
+            Random random, IFeatureSet set, TrackerSynthesizer synthesizer, CanonicalPose pose)
+        {
+            var factors = new float[CanonicalSkeleton.JointCount];
+            for (int copy = 0; copy <= m_Options.YawCopies; copy++)
+            {
+                var variant = motion;
+                double yaw = 0;
+                float scale = 1;
+                if (copy > 0)
+                {
+                    yaw = random.NextDouble() * 360;
+                    scale = m_Options.ScaleMin + (float)random.NextDouble() * (m_Options.ScaleMax - m_Options.ScaleMin);
+                    for (int j = 0; j < factors.Length; j++)
+                    {
+                        // One draw per bone, shared by its left and right instances.
+                        int twin = CanonicalSkeleton.MirrorOf[j];
+                        factors[j] = twin < j ? factors[twin] : 1 + m_Options.BoneScale * (float)(2 * random.NextDouble() - 1);
+                    }
+                    variant = MotionEdits.Reshape(motion, (float)(yaw * Math.PI / 180), scale, factors);
+                }
+                result.Sequences.Add(Encode(variant, result.File.Name, rig, segment, sourceStart, sourceEnd, false, yaw, scale, set, synthesizer, pose));
+                if (m_Options.Mirror)
+                    result.Sequences.Add(Encode(MotionEdits.Mirror(variant), result.File.Name, rig, segment, sourceStart, sourceEnd, true, yaw, scale, set, synthesizer, pose));
+            }
+        }
+
+        Sequence Encode(SkeletalMotion motion, string source, string rig, int segment, int sourceStart, int sourceEnd, bool mirrored,
+            double yaw, float scale, IFeatureSet set, TrackerSynthesizer synthesizer, CanonicalPose pose)
+        {
+            int frames = motion.FrameCount, inputs = set.InputSize, outputs = set.OutputSize;
+            var sequence = new Sequence
+            {
+                Source = source,
+                Rig = rig,
+                Segment = segment,
+                SourceStart = sourceStart,
+                SourceEnd = sourceEnd,
+                Length = frames,
+                BodySize = BodySize.FromRestPose(motion.Skeleton),
+                Mirrored = mirrored,
+                YawDegrees = yaw,
+                Scale = scale,
+                Inputs = new float[frames * inputs],
+                Targets = new float[frames * outputs],
+            };
+            EncodeMotion(motion, set, synthesizer, pose, sequence.Inputs, sequence.Targets);
+            return sequence;
+        }
+
+        /// <summary>
+        /// Inputs and targets of every frame of a canonical motion (rows of <c>set.InputSize</c> and <c>set.OutputSize</c>),
+        /// with the body size from its rest pose: exactly what a model sees at run time, tick by tick from a reset.
+        /// </summary>
+        public static void EncodeMotion(SkeletalMotion motion, IFeatureSet set, TrackerSynthesizer synthesizer, CanonicalPose pose, float[] inputs, float[] targets)
+        {
+            int ni = set.InputSize, no = set.OutputSize;
+            set.Reset();
+            set.BodySize = BodySize.FromRestPose(motion.Skeleton);
+            for (int f = 0; f < motion.FrameCount; f++)
+            {
+                pose.SetFromMotion(motion, f);
+                var frame = synthesizer.FromCanonicalPose(f / motion.FrameRate, pose.GlobalPositions, pose.GlobalRotations);
+                set.EncodeInput(frame, inputs.AsSpan(f * ni, ni));
+                set.EncodeTarget(pose, targets.AsSpan(f * no, no));
+            }
+        }
+
+        long Write(FileResult[] results)
+        {
+            var output = m_Options.Output ?? throw new ArgumentException("no output folder given");
+            Directory.CreateDirectory(output);
+            long start = 0;
+            var sequences = new List<Sequence>();
+            var xPath = Path.Combine(output, InputsFile);
+            var yPath = Path.Combine(output, TargetsFile);
+            using (var x = new NpyWriter(xPath, m_Layout.InputSize))
+            using (var y = new NpyWriter(yPath, m_Layout.OutputSize))
+            {
+                foreach (var file in results)
+                {
+                    foreach (var s in file.Sequences)
+                    {
+                        s.Start = start;
+                        start += s.Length;
+                        x.WriteRows(s.Inputs);
+                        y.WriteRows(s.Targets);
+                        s.Inputs = s.Targets = null; // written: let the memory go
+                        sequences.Add(s);
+                    }
+                }
+            }
+            var description = Describe(results, sequences, start);
+            var jsonPath = Path.Combine(output, DescriptionFile);
+            description.WriteFile(jsonPath);
+            return new FileInfo(xPath).Length + new FileInfo(yPath).Length + new FileInfo(jsonPath).Length;
+        }
+
+        JsonValue Describe(FileResult[] results, List<Sequence> sequences, long rows)
+        {
+            var used = results.Where(r => !r.Rejected && r.Sequences.Count > 0).ToList();
+            var skeletons = new List<Skeleton>();
+            foreach (var r in used)
+            {
+                skeletons.Add(r.Skeleton);
+                if (m_Options.Mirror) skeletons.Add(MirroredSkeleton(r.Skeleton));
+            }
+            var reference = ReferenceSkeleton.Mean(skeletons);
+            float meanBodySize = used.Count == 0 ? 1 : used.Average(r => BodySize.FromRestPose(r.Skeleton));
+
+            var sources = JsonValue.NewArray();
+            foreach (var r in used)
+                sources.Add(JsonValue.NewObject()
+                    .Set("source", r.File.Name)
+                    .Set("rig", r.Rig)
+                    .Set("sourceFrameRate", r.SourceFrameRate)
+                    .Set("sourceFrames", r.SourceFrames)
+                    .Set("bodySize", BodySize.FromRestPose(r.Skeleton))
+                    .Set("sequences", r.Sequences.Count)
+                    .Set("frames", r.Rows));
+
+            var list = JsonValue.NewArray();
+            foreach (var s in sequences)
+                list.Add(JsonValue.NewObject()
+                    .Set("source", s.Source)
+                    .Set("rig", s.Rig)
+                    .Set("segment", s.Segment)
+                    .Set("sourceFrames", JsonValue.FromInts(new[] { s.SourceStart, s.SourceEnd }))
+                    .Set("start", (double)s.Start)
+                    .Set("length", s.Length)
+                    .Set("bodySize", s.BodySize)
+                    .Set("mirrored", s.Mirrored)
+                    .Set("yawDegrees", Math.Round(s.YawDegrees, 3))
+                    .Set("scale", s.Scale));
+
+            var issues = JsonValue.NewArray();
+            foreach (var r in results)
+                foreach (var i in r.Issues)
+                    issues.Add(i.ToJson());
+
+            return JsonValue.NewObject()
+                .Set("formatVersion", FormatVersion)
+                .Set("frameRate", m_Options.FrameRate)
+                .Set("inputSize", m_Layout.InputSize)
+                .Set("outputSize", m_Layout.OutputSize)
+                .Set("frames", (double)rows)
+                .Set("features", m_Layout.Describe())
+                .Set("skeleton", ReferenceSkeleton.ToJson(reference, meanBodySize))
+                .Set("trackers", JsonValue.NewObject()
+                    .Set("synthesis", "forward kinematics of Head, LeftHand and RightHand, moved by the device offsets")
+                    .Set("deviceOffsets", m_Options.DeviceOffsets.ToJson()))
+                .Set("augmentation", JsonValue.NewObject()
+                    .Set("mirror", m_Options.Mirror)
+                    .Set("yawCopies", m_Options.YawCopies)
+                    .Set("seed", m_Options.Seed)
+                    .Set("copies", "each yaw copy: root yaw uniform in [0, 360) degrees, overall scale uniform in scale, every bone length times 1 +- boneScale (left and right alike); copy 0 is the take itself")
+                    .Set("scale", JsonValue.FromFloats(new[] { m_Options.ScaleMin, m_Options.ScaleMax }))
+                    .Set("boneScale", m_Options.BoneScale)
+                    .Set("online", "x/z translation is left to the trainer (features.worldXZ)"))
+                .Set("repairs", JsonValue.NewObject()
+                    .Set("rootJumpSpeed", m_Options.JumpSpeed)
+                    .Set("maxSpikeSeconds", RootJumps.MaxSpikeSeconds)
+                    .Set("floorTolerance", m_Options.FloorTolerance)
+                    .Set("minFrames", m_Options.MinFrames))
+                .Set("sources", sources)
+                .Set("sequences", list)
+                .Set("files", JsonValue.NewObject().Set("x", InputsFile).Set("y", TargetsFile))
+                .Set("issues", issues)
+                .Set("builder", JsonValue.NewObject()
+                    .Set("tool", "temporalik " + typeof(DatasetBuilder).Assembly.GetName().Version)
+                    .Set("command", m_Options.CommandLine ?? ""));
+        }
+
+        static Skeleton MirroredSkeleton(Skeleton skeleton)
+        {
+            var offsets = new Vector3[skeleton.JointCount];
+            for (int j = 0; j < offsets.Length; j++)
+            {
+                var o = skeleton.RestOffsets[CanonicalSkeleton.MirrorOf[j]];
+                offsets[j] = new Vector3(-o.X, o.Y, o.Z);
+            }
+            return new Skeleton(skeleton.JointNames, skeleton.Parents, offsets);
+        }
+
+        // A seed per file from the run's seed and the file's name (FNV-1a), so results do not depend on the schedule.
+        int SeedFor(string name)
+        {
+            uint hash = 2166136261;
+            foreach (char c in name)
+            {
+                hash ^= c;
+                hash *= 16777619;
+            }
+            hash ^= (uint)m_Options.Seed * 2654435761u;
+            return (int)(hash & 0x7FFFFFFF);
+        }
+    }
+}

@@ -1,0 +1,59 @@
+using System;
+using System.Collections.Generic;
+using TemporalIK.Core.Features;
+using TemporalIK.Core.Tracking;
+
+namespace TemporalIK.Cli.Dataset
+{
+    /// <summary>What <see cref="DatasetBuilder"/> reads, how it augments, and where it writes.</summary>
+    public sealed class DatasetOptions
+    {
+        /// <summary>BVH files or folders (searched recursively for *.bvh).</summary>
+        public IReadOnlyList<string> Inputs { get; set; } = Array.Empty<string>();
+
+        /// <summary>Output folder for x.npy, y.npy and dataset.json.</summary>
+        public string Output { get; set; }
+
+        /// <summary>The model's tick rate in Hz.</summary>
+        public double FrameRate { get; set; } = 50;
+
+        /// <summary>Also add the left/right mirror image of every sequence.</summary>
+        public bool Mirror { get; set; }
+
+        /// <summary>Extra copies of each take, each with a random root yaw and a random body (scale and bone lengths).</summary>
+        public int YawCopies { get; set; }
+
+        public int Seed { get; set; } = 1;
+
+        /// <summary>Feature configuration name (<see cref="FeatureSetFactory.Names"/>).</summary>
+        public string Features { get; set; } = FeatureSetFactory.DefaultName;
+
+        public DeviceOffsets DeviceOffsets { get; set; } = DeviceOffsets.Identity;
+
+        /// <summary>Range of the overall body scale of yaw copies.</summary>
+        public float ScaleMin { get; set; } = 0.85f;
+
+        public float ScaleMax { get; set; } = 1.15f;
+
+        /// <summary>Largest relative change of one bone's length in yaw copies (left and right alike).</summary>
+        public float BoneScale { get; set; } = 0.05f;
+
+        /// <summary>Fail the build when any file cannot be used.</summary>
+        public bool Strict { get; set; }
+
+        /// <summary>Sequences shorter than this many ticks are dropped (a training window never crosses sequences).</summary>
+        public int MinFrames { get; set; } = 32;
+
+        /// <summary>Files processed at once.</summary>
+        public int Jobs { get; set; } = Environment.ProcessorCount;
+
+        /// <summary>Root speed (m/s) above which a single-frame move counts as a glitch (if its neighbours are much slower).</summary>
+        public double JumpSpeed { get; set; } = 7;
+
+        /// <summary>Feet lower than this below the floor (m) lift the take.</summary>
+        public float FloorTolerance { get; set; } = 0.03f;
+
+        /// <summary>The command line, recorded in dataset.json.</summary>
+        public string CommandLine { get; set; }
+    }
+}
