@@ -1,0 +1,239 @@
+using System;
+using System.Globalization;
+using System.IO;
+using System.Linq;
+using NUnit.Framework;
+using TemporalIK.Cli.Dataset;
+using TemporalIK.Core.Bvh;
+using TemporalIK.Core.Features;
+using TemporalIK.Core.Retargeting;
+using TemporalIK.Core.Serialization;
+using TemporalIK.Core.Tracking;
+using TemporalIK.Tests.Features;
+
+namespace TemporalIK.Tests.Tools
+{
+    /// <summary>
+    /// <c>temporalik dataset build</c> on two short cmu-val takes (and edited copies of them): the arrays agree with
+    /// dataset.json, sequences tile the rows, augmentation and repairs are applied and reported, bad files are named.
+    /// </summary>
+    public class DatasetBuilderTests
+    {
+        static readonly string[] s_Takes = { "08_05.bvh", "02_02.bvh" };
+        string m_Work;
+
+        [SetUp]
+        public void CreateWork()
+        {
+            m_Work = Path.Combine(Path.GetTempPath(), "temporalik-dataset-" + Guid.NewGuid().ToString("N"));
+            Directory.CreateDirectory(m_Work);
+        }
+
+        [TearDown]
+        public void RemoveWork()
+        {
+            if (Directory.Exists(m_Work)) Directory.Delete(m_Work, true);
+        }
+
+        [Test]
+        public void TheArraysHaveTheShapesDatasetJsonStates_AndSequencesTileTheRows()
+        {
+            var input = CopyTakes("cmu-val");
+            var result = Build(new DatasetOptions { Inputs = new[] { input }, Mirror = true, YawCopies = 1, Jobs = 2 });
+            Assert.That(result.Written, Is.True);
+
+            var json = JsonValue.ReadFile(Path.Combine(m_Work, "out", "dataset.json"));
+            var x = NpyWriter.Read(Path.Combine(m_Work, "out", json["files"]["x"].AsString()), out long xRows, out int xCols);
+            var y = NpyWriter.Read(Path.Combine(m_Work, "out", json["files"]["y"].AsString()), out long yRows, out int yCols);
+            Assert.That(json["formatVersion"].AsInt(), Is.EqualTo(1));
+            Assert.That(json["frameRate"].AsDouble(), Is.EqualTo(50.0));
+            Assert.That(xCols, Is.EqualTo(json["inputSize"].AsInt()).And.EqualTo(35));
+            Assert.That(yCols, Is.EqualTo(json["outputSize"].AsInt()).And.EqualTo(129));
+            Assert.That(xRows, Is.EqualTo(yRows).And.EqualTo((long)json["frames"].AsDouble()));
+            Assert.That(x.All(float.IsFinite) && y.All(float.IsFinite), Is.True, "no NaN or infinity in the arrays");
+
+            long next = 0;
+            foreach (var s in json["sequences"].Items)
+            {
+                Assert.That((long)s["start"].AsDouble(), Is.EqualTo(next), "sequences are contiguous, in row order");
+                Assert.That(s["length"].AsInt(), Is.GreaterThanOrEqualTo(32));
+                next += s["length"].AsInt();
+            }
+            Assert.That(next, Is.EqualTo(xRows), "sequence lengths sum to the rows");
+            // Two takes x (original + 1 yaw copy) x (plain + mirrored).
+            Assert.That(json["sequences"].Count, Is.EqualTo(8));
+            Assert.That(json["sequences"].Items.Count(s => s["mirrored"].AsBool()), Is.EqualTo(4));
+            Assert.That(json["sources"].Items.Select(s => s["source"].AsString()), Is.EquivalentTo(s_Takes.Select(t => "cmu-val/" + t)));
+            Assert.That(json["sources"].Items.All(s => s["rig"].AsString() == "cmu"), Is.True);
+            Assert.That(FeatureSetFactory.Create(json["features"]).Name, Is.EqualTo("head-aligned"));
+            ReferenceSkeleton.FromJson(json["skeleton"], out float bodySize);
+            Assert.That(bodySize, Is.InRange(1.2f, 1.8f));
+        }
+
+        [Test]
+        public void TheOutputDependsOnTheSeed_NotOnTheSchedule()
+        {
+            var input = CopyTakes("cmu-val");
+            Build(new DatasetOptions { Inputs = new[] { input }, YawCopies = 1, Jobs = 1 }, "a");
+            Build(new DatasetOptions { Inputs = new[] { input }, YawCopies = 1, Jobs = 2 }, "b");
+            Build(new DatasetOptions { Inputs = new[] { input }, YawCopies = 1, Jobs = 2, Seed = 9 }, "c");
+            var a = File.ReadAllBytes(Path.Combine(m_Work, "a", "y.npy"));
+            Assert.That(File.ReadAllBytes(Path.Combine(m_Work, "b", "y.npy")), Is.EqualTo(a));
+            Assert.That(File.ReadAllBytes(Path.Combine(m_Work, "c", "y.npy")), Is.Not.EqualTo(a));
+        }
+
+        [Test]
+        public void MirroringTwice_GivesTheSameEncodedArrays_AndOnceSwapsTheHands()
+        {
+            var path = Path.Combine(TestData.RequireData("cmu-val"), s_Takes[0]);
+            var motion = MotionEdits.Slice(CanonicalMotionLoader.Load(BvhReader.Read(path), out _), 0, 200);
+            Encode(motion, out var x, out var y);
+            Encode(MotionEdits.Mirror(MotionEdits.Mirror(motion)), out var x2, out var y2);
+            Assert.That(x2, Is.EqualTo(x));
+            Assert.That(y2, Is.EqualTo(y));
+
+            Encode(MotionEdits.Mirror(motion), out var xm, out _);
+            var set = new HeadAlignedFeatureSet();
+            int left = set.Inputs.First(f => f.Name == "leftHand.position").Offset;
+            int right = set.Inputs.First(f => f.Name == "rightHand.position").Offset;
+            for (int f = 0; f < 200; f++)
+            {
+                Assert.That(xm[f * 35 + left], Is.EqualTo(-x[f * 35 + right]).Within(1e-4f), "mirrored left hand x = -right hand x");
+                Assert.That(xm[f * 35 + left + 1], Is.EqualTo(x[f * 35 + right + 1]).Within(1e-4f), "heights agree");
+            }
+        }
+
+        [Test]
+        public void YawCopiesOfHeadAlignedFeatures_DifferOnlyByTheirBodies()
+        {
+            var path = Path.Combine(TestData.RequireData("cmu-val"), s_Takes[0]);
+            var motion = MotionEdits.Slice(CanonicalMotionLoader.Load(BvhReader.Read(path), out _), 0, 100);
+            var ones = Enumerable.Repeat(1f, 21).ToArray();
+            Encode(motion, out var x, out var y);
+            Encode(MotionEdits.Reshape(motion, 2.2f, 1.13f, ones), out var xt, out var yt);
+            Assert.That(CanonicalTestMotion.MaxDifference(x, xt), Is.LessThan(1e-4f), "turned and uniformly scaled: same inputs");
+            Assert.That(CanonicalTestMotion.MaxDifference(y, yt), Is.LessThan(1e-4f), "turned and uniformly scaled: same targets");
+            var bones = ones.Select((_, j) => j == 14 || j == 18 ? 1.05f : 1f).ToArray();
+            Encode(MotionEdits.Reshape(motion, 0, 1, bones), out var xb, out _);
+            Assert.That(CanonicalTestMotion.MaxDifference(x, xb), Is.GreaterThan(1e-3f), "longer shins change the inputs");
+        }
+
+        [Test]
+        public void ABrokenFile_IsNamedAndSkipped_UnlessStrict()
+        {
+            var input = CopyTakes("cmu-val", 1);
+            File.WriteAllText(Path.Combine(input, "broken.bvh"), "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 zero\n");
+            var result = Build(new DatasetOptions { Inputs = new[] { input } });
+            Assert.That(result.Written, Is.True, "the good file is still written");
+            Assert.That(result.RejectedFiles, Is.EqualTo(1));
+            var issue = result.Issues.Single(i => i.Kind == DatasetIssue.Rejected);
+            Assert.That(issue.Source, Is.EqualTo("cmu-val/broken.bvh"));
+            Assert.That(issue.Message, Does.Contain("broken.bvh"));
+            var json = JsonValue.ReadFile(Path.Combine(m_Work, "out", "dataset.json"));
+            Assert.That(json["issues"].Items.Any(i => i["source"].AsString() == "cmu-val/broken.bvh" && i["kind"].AsString() == "rejected"), Is.True);
+
+            var strict = Build(new DatasetOptions { Inputs = new[] { input }, Strict = true }, "strict");
+            Assert.That(strict.Written, Is.False);
+            Assert.That(Directory.Exists(Path.Combine(m_Work, "strict")), Is.False);
+        }
+
+        [Test]
+        public void ARootJumpThatStays_SplitsTheTakeThere_AndIsReportedWithItsFrame()
+        {
+            var input = CopyTakes("cmu-val", 1, (frame, values) =>
+            {
+                // From file frame 150 on, the root sits 20 units (1.1 m) further along x.
+                if (frame >= 150) values[0] = (double.Parse(values[0], CultureInfo.InvariantCulture) + 20).ToString("R", CultureInfo.InvariantCulture);
+            });
+            var result = Build(new DatasetOptions { Inputs = new[] { input } });
+            var jump = result.Issues.Single(i => i.Kind == DatasetIssue.RootJump);
+            Assert.That(jump.Frame, Is.EqualTo(150));
+            Assert.That(jump.Action, Does.Contain("split"));
+            var sequences = result.Files[0].Sequences;
+            Assert.That(sequences.Count, Is.EqualTo(2));
+            Assert.That(sequences[0].SourceEnd, Is.EqualTo(150));
+            Assert.That(sequences[1].SourceStart, Is.EqualTo(150));
+        }
+
+        [Test]
+        public void ARootSpike_IsInterpolatedAway()
+        {
+            var input = CopyTakes("cmu-val", 1, (frame, values) =>
+            {
+                if (frame >= 100 && frame < 103) values[1] = (double.Parse(values[1], CultureInfo.InvariantCulture) + 8).ToString("R", CultureInfo.InvariantCulture);
+            });
+            var result = Build(new DatasetOptions { Inputs = new[] { input } });
+            var jump = result.Issues.Single(i => i.Kind == DatasetIssue.RootJump);
+            Assert.That(jump.Frame, Is.EqualTo(100));
+            Assert.That(jump.Action, Is.EqualTo("interpolated the pose over frames 100-102"));
+            Assert.That(result.Files[0].Sequences.Count, Is.EqualTo(1));
+        }
+
+        [Test]
+        public void FeetBelowTheFloor_LiftTheTake_AndAreReported()
+        {
+            var input = CopyTakes("cmu-val", 1, (frame, values) =>
+                values[1] = (double.Parse(values[1], CultureInfo.InvariantCulture) - 2).ToString("R", CultureInfo.InvariantCulture)); // 11 cm down
+            var result = Build(new DatasetOptions { Inputs = new[] { input } });
+            var issue = result.Issues.Single(i => i.Kind == DatasetIssue.BelowFloor);
+            Assert.That(issue.Message, Does.Match(@"the feet go 1[0-9]\.[0-9] cm below the floor"));
+            Assert.That(issue.Action, Does.StartWith("lifted the take"));
+        }
+
+        [Test]
+        public void SynthCommand_WritesARecordingTheReaderAccepts()
+        {
+            var path = Path.Combine(TestData.RequireData("cmu-val"), s_Takes[0]);
+            var csv = Path.Combine(m_Work, "rec.csv");
+            int code = TemporalIK.Cli.Program.BuildRoot().Parse(new[] { "synth", path, "-o", csv, "--fps", "50" }).Invoke();
+            Assert.That(code, Is.EqualTo(0));
+            var recording = TrackerRecording.Read(csv);
+            var motion = CanonicalMotionLoader.Load(BvhReader.Read(path), out _);
+            Assert.That(recording.Count, Is.EqualTo((int)Math.Floor((motion.FrameCount - 1) / motion.FrameRate * 50 + 1e-6) + 1));
+            Assert.That(recording.Frames[1].Time, Is.EqualTo(0.02).Within(1e-9));
+            Assert.That(recording.Frames.All(f => f.Head.IsTracked && f.Head.Position.Y > 1), Is.True);
+        }
+
+        static void Encode(Core.Kinematics.SkeletalMotion motion, out float[] x, out float[] y)
+        {
+            var set = new HeadAlignedFeatureSet();
+            x = new float[motion.FrameCount * set.InputSize];
+            y = new float[motion.FrameCount * set.OutputSize];
+            DatasetBuilder.EncodeMotion(motion, set, new TrackerSynthesizer(), new CanonicalPose(motion.Skeleton), x, y);
+        }
+
+        DatasetBuilder.Result Build(DatasetOptions options, string output = "out")
+        {
+            options.Output = Path.Combine(m_Work, output);
+            return new DatasetBuilder(options).Build();
+        }
+
+        /// <summary>
+        /// Copies the first <paramref name="count"/> test takes into work/folder, optionally editing the root channels
+        /// of each motion line (the callback gets the file frame number and the line's values).
+        /// </summary>
+        string CopyTakes(string folder, int count = 2, Action<int, string[]> edit = null)
+        {
+            var source = TestData.RequireData(folder);
+            var target = Path.Combine(m_Work, folder);
+            Directory.CreateDirectory(target);
+            foreach (var take in s_Takes.Take(count))
+            {
+                var lines = File.ReadAllLines(Path.Combine(source, take));
+                if (edit != null)
+                {
+                    int motion = Array.FindIndex(lines, l => l.StartsWith("Frame Time", StringComparison.Ordinal)) + 1;
+                    for (int i = motion; i < lines.Length; i++)
+                    {
+                        if (lines[i].Trim().Length == 0) continue;
+                        var values = lines[i].Split(' ', StringSplitOptions.RemoveEmptyEntries);
+                        edit(i - motion, values);
+                        lines[i] = string.Join(" ", values);
+                    }
+                }
+                File.WriteAllLines(Path.Combine(target, take), lines);
+            }
+            return target;
+        }
+    }
+}
