@@ -4,10 +4,14 @@ using System.CommandLine;
 using System.Diagnostics;
 using System.IO;
 using System.Linq;
+using System.Numerics;
 using System.Text.Json;
 using Microsoft.ML.OnnxRuntime;
+using ModelMetadata = TemporalIK.Inference.ModelMetadata;
 using Microsoft.ML.OnnxRuntime.Tensors;
 using Spectre.Console;
+using TemporalIK.Core.Features;
+using TemporalIK.Core.Tracking;
 using TemporalIK.Inference;
 
 namespace TemporalIK.Cli.Commands
@@ -43,7 +47,16 @@ namespace TemporalIK.Cli.Commands
                         : $"model '{path}' does not exist");
                     return 2;
                 }
-                var result = Run(path, Math.Max(1000, parse.GetValue(steps)), Math.Max(1, parse.GetValue(offline)), !parse.GetValue(json));
+                Result result;
+                try
+                {
+                    result = Run(path, Math.Max(1000, parse.GetValue(steps)), Math.Max(1, parse.GetValue(offline)), !parse.GetValue(json));
+                }
+                catch (ModelException e)
+                {
+                    Console.Error.WriteLine(e.Message);
+                    return 1;
+                }
                 if (parse.GetValue(json))
                     Console.WriteLine(JsonSerializer.Serialize(result, new JsonSerializerOptions { WriteIndented = true }));
                 else
@@ -70,9 +83,19 @@ namespace TemporalIK.Cli.Commands
             public double ReferenceP99Us { get; set; }
             public double ReferenceBytesPerStep { get; set; }
             public double ReferenceRatio { get; set; }
+            public string FeatureSet { get; set; }
+            public double FrameP50Us { get; set; }
+            public double FrameP99Us { get; set; }
+            public double FrameBytesPerStep { get; set; }
+            public double EncodeP50Us { get; set; }
+            public double DecodeP50Us { get; set; }
             public int OfflineTicks { get; set; }
             public double OfflineSeconds { get; set; }
             public double OfflineFramesPerSecond { get; set; }
+            public double OfflineFramesPerCpuSecond { get; set; }
+            public double RecordingSeconds { get; set; }
+            public double RecordingFramesPerSecond { get; set; }
+            public double RecordingFramesPerCpuSecond { get; set; }
         }
 
         public static Result Run(string modelPath, int steps, int offlineTicks, bool progress)
@@ -96,11 +119,31 @@ namespace TemporalIK.Cli.Commands
                 for (int i = 0; i < x.Length; i++) x[i] = MathF.Sin(i * 0.013f);
                 var y = new float[(long)offlineTicks * lstm.OutputSize];
                 lstm.RunSequence(x.AsMemory(0, Math.Min(offlineTicks, 256) * lstm.InputSize), y); // warm-up
-                var sw = Stopwatch.StartNew();
-                lstm.RunSequence(x, y);
-                sw.Stop();
-                result.OfflineSeconds = sw.Elapsed.TotalSeconds;
-                result.OfflineFramesPerSecond = offlineTicks / sw.Elapsed.TotalSeconds;
+                var (wall, cpu) = Timed(() => lstm.RunSequence(x, y));
+                result.OfflineSeconds = wall;
+                result.OfflineFramesPerSecond = offlineTicks / wall;
+                result.OfflineFramesPerCpuSecond = offlineTicks / cpu;
+            }
+
+            Status(progress, "full frame (features + inference + decode + FK)");
+            using (var predictor = new PosePredictor(bytes, Path.GetFileName(modelPath)))
+            {
+                result.FeatureSet = predictor.Metadata.FeatureName;
+                var (p50, p99, perStep) = MeasureFrames(predictor, steps);
+                result.FrameP50Us = p50;
+                result.FrameP99Us = p99;
+                result.FrameBytesPerStep = perStep;
+                (result.EncodeP50Us, result.DecodeP50Us) = MeasureFeatures(predictor.Metadata, predictor.Skeleton, Math.Min(steps, 20_000));
+
+                Status(progress, $"offline recording ({offlineTicks:N0} samples at {predictor.FrameRate:0.#} Hz, PredictRecording)");
+                var recording = new TrackerFrame[offlineTicks];
+                for (int i = 0; i < recording.Length; i++) recording[i] = SyntheticFrame(i / predictor.FrameRate);
+                predictor.PredictRecording(new ArraySegment<TrackerFrame>(recording, 0, Math.Min(recording.Length, 500)), out _); // warm-up
+                int frameCount = 0;
+                var (wall, cpu) = Timed(() => frameCount = predictor.PredictRecording(recording, out _).FrameCount);
+                result.RecordingSeconds = wall;
+                result.RecordingFramesPerSecond = frameCount / wall;
+                result.RecordingFramesPerCpuSecond = frameCount / cpu;
             }
 
             Status(progress, "reference Run + NamedOnnxValue");
@@ -169,6 +212,88 @@ namespace TemporalIK.Cli.Commands
             return (Percentile(ticks, 0.50), Percentile(ticks, 0.99), (double)allocated / steps);
         }
 
+        static (double p50, double p99, double bytesPerStep) MeasureFrames(PosePredictor predictor, int steps)
+        {
+            var frames = new TrackerFrame[1000];
+            for (int i = 0; i < frames.Length; i++) frames[i] = SyntheticFrame(i * predictor.TickPeriod);
+            double period = predictor.TickPeriod;
+            for (int i = 0; i < 2000; i++) { var f = frames[i % frames.Length]; f.Time = i * period; predictor.Step(f); }
+            var ticks = new long[steps];
+            long before = GC.GetAllocatedBytesForCurrentThread();
+            for (int i = 0; i < steps; i++)
+            {
+                var frame = frames[i % frames.Length];
+                frame.Time = (i + 2000) * period;
+                long t0 = Stopwatch.GetTimestamp();
+                predictor.Step(frame);
+                ticks[i] = Stopwatch.GetTimestamp() - t0;
+            }
+            long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
+            return (Percentile(ticks, 0.50), Percentile(ticks, 0.99), (double)allocated / steps);
+        }
+
+        // The feature set alone, for the breakdown: encoding a tick, and decoding an output vector (with FK).
+        static (double encode, double decode) MeasureFeatures(ModelMetadata metadata, TemporalIK.Core.Kinematics.Skeleton skeleton, int steps)
+        {
+            var features = metadata.CreateFeatureSet();
+            features.BodySize = metadata.ReferenceBodySize;
+            var pose = new CanonicalPose(skeleton);
+            var input = new float[features.InputSize];
+            var output = new float[features.OutputSize];
+            var random = new Random(1);
+            for (int i = 0; i < output.Length; i++) output[i] = (float)(random.NextDouble() - 0.5);
+            var encode = new long[steps];
+            var decode = new long[steps];
+            for (int i = 0; i < steps + 1000; i++)
+            {
+                var frame = SyntheticFrame(i / metadata.FrameRate);
+                long t0 = Stopwatch.GetTimestamp();
+                features.EncodeInput(frame, input);
+                long t1 = Stopwatch.GetTimestamp();
+                features.DecodeOutput(output, pose);
+                long t2 = Stopwatch.GetTimestamp();
+                if (i >= 1000)
+                {
+                    encode[i - 1000] = t1 - t0;
+                    decode[i - 1000] = t2 - t1;
+                }
+            }
+            return (Percentile(encode, 0.5), Percentile(decode, 0.5));
+        }
+
+        /// <summary>A smooth made-up motion of the devices: a slow walk on a circle, head bob, swinging hands.</summary>
+        static TrackerFrame SyntheticFrame(double t)
+        {
+            double walk = 0.4 * t;
+            var centre = new Vector3((float)(1.5 * Math.Sin(walk)), 0, (float)(1.5 * Math.Cos(walk)));
+            var facing = Quaternion.CreateFromAxisAngle(Vector3.UnitY, (float)(walk + Math.PI / 2));
+            float swing = (float)(0.25 * Math.Sin(3 * t));
+            return new TrackerFrame
+            {
+                Time = t,
+                Head = new TrackerPose(centre + new Vector3(0, 1.6f + 0.02f * (float)Math.Sin(6 * t), 0),
+                    Quaternion.Normalize(facing * Quaternion.CreateFromAxisAngle(Vector3.UnitX, (float)(0.15 * Math.Sin(2.1 * t))))),
+                LeftHand = new TrackerPose(centre + Vector3.Transform(new Vector3(-0.25f, 1.0f, swing), facing),
+                    Quaternion.Normalize(facing * Quaternion.CreateFromAxisAngle(Vector3.UnitX, swing))),
+                RightHand = new TrackerPose(centre + Vector3.Transform(new Vector3(0.25f, 1.0f, -swing), facing),
+                    Quaternion.Normalize(facing * Quaternion.CreateFromAxisAngle(Vector3.UnitX, -swing))),
+            };
+        }
+
+        // Wall time, and the process's CPU time: on a shared machine the second leaves out the time other
+        // processes had the core (the work is on this one thread; ONNX Runtime runs no pool of its own here).
+        static (double wall, double cpu) Timed(Action action)
+        {
+            GC.Collect();
+            var process = Process.GetCurrentProcess();
+            var cpu0 = process.TotalProcessorTime;
+            var sw = Stopwatch.StartNew();
+            action();
+            sw.Stop();
+            process.Refresh();
+            return (sw.Elapsed.TotalSeconds, (process.TotalProcessorTime - cpu0).TotalSeconds);
+        }
+
         static double Percentile(long[] ticks, double q)
         {
             var sorted = (long[])ticks.Clone();
@@ -190,7 +315,11 @@ namespace TemporalIK.Cli.Commands
             table.AddRow("reference p50 / p99 (Run + NamedOnnxValue)", $"{r.ReferenceP50Us:F1} / {r.ReferenceP99Us:F1} µs", "");
             table.AddRow("reference bytes allocated per step", $"{r.ReferenceBytesPerStep:N0}", "");
             table.AddRow("reference / bound (p50)", $"{r.ReferenceRatio:F2}x", "");
-            table.AddRow($"offline, {r.OfflineTicks:N0} ticks (whole-sequence path)", $"{r.OfflineFramesPerSecond:N0} frames/s ({r.OfflineSeconds:F2} s)", "≥ 100,000 frames/s");
+            table.AddRow($"full frame p50 / p99 (PosePredictor.Step: features + inference + decode + FK, {r.FeatureSet})", $"{r.FrameP50Us:F1} / {r.FrameP99Us:F1} µs", "≤ 40 µs p50");
+            table.AddRow("  of which: encode features / decode + FK (p50)", $"{r.EncodeP50Us:F2} / {r.DecodeP50Us:F2} µs", "");
+            table.AddRow($"bytes allocated per full frame ({r.Steps:N0} steps)", $"{r.FrameBytesPerStep:G3}", "0");
+            table.AddRow($"offline model only, {r.OfflineTicks:N0} ticks (LstmSession.RunSequence)", $"{r.OfflineFramesPerSecond:N0} frames/s ({r.OfflineSeconds:F2} s); {r.OfflineFramesPerCpuSecond:N0} per CPU second", "≥ 100,000 frames/s");
+            table.AddRow($"offline recording, {r.OfflineTicks:N0} ticks (PredictRecording: all stages)", $"{r.RecordingFramesPerSecond:N0} frames/s ({r.RecordingSeconds:F2} s); {r.RecordingFramesPerCpuSecond:N0} per CPU second", "≥ 100,000 frames/s");
             AnsiConsole.Write(table);
         }
 

@@ -30,6 +30,8 @@ namespace TemporalIK.Inference
 
         readonly InferenceSession m_Session;
         readonly SessionOptions m_Options;
+        readonly byte[] m_Model;              // kept (not copied) to create m_SequenceSession on first use
+        InferenceSession m_SequenceSession;   // whole sequences: the same model with the arena on
         readonly bool m_OwnsSession;
         readonly RunOptions m_RunOptions;
         readonly float[] m_X, m_Y;
@@ -54,8 +56,9 @@ namespace TemporalIK.Inference
         /// <param name="batchSize">Independent rows stepped together; 1 for one avatar.</param>
         /// <exception cref="ModelException">The graph does not follow the contract.</exception>
         public LstmSession(byte[] model, string modelName, int batchSize = 1)
-            : this(CreateSession(model, modelName, out var options), options, true, modelName, batchSize)
+            : this(CreateSession(model, modelName, false, out var options), options, true, modelName, batchSize)
         {
+            m_Model = model;
         }
 
         /// <summary>Wraps a session created with <see cref="CreateSessionOptions"/>; disposes it when <paramref name="ownsSession"/>.</summary>
@@ -168,9 +171,12 @@ namespace TemporalIK.Inference
 
         /// <summary>
         /// Session options for real-time stepping: one intra-op thread, one inter-op thread, spinning off,
-        /// sequential execution, all graph optimisations. The caller disposes them after creating the session.
+        /// sequential execution, all graph optimisations, and no CPU memory arena (for a graph this small the
+        /// arena's bookkeeping costs more than it saves: about 3 µs of 37 per step, measured with a 2 x 64 model).
+        /// With <paramref name="forSequences"/> the arena is on: whole sequences reuse its large buffers
+        /// (about 150,000 against 120,000 ticks per second measured). The caller disposes the options after creating the session.
         /// </summary>
-        public static SessionOptions CreateSessionOptions()
+        public static SessionOptions CreateSessionOptions(bool forSequences = false)
         {
             var options = new SessionOptions
             {
@@ -179,6 +185,7 @@ namespace TemporalIK.Inference
                 ExecutionMode = ExecutionMode.ORT_SEQUENTIAL,
                 GraphOptimizationLevel = GraphOptimizationLevel.ORT_ENABLE_ALL,
                 LogSeverityLevel = OrtLoggingLevel.ORT_LOGGING_LEVEL_ERROR,
+                EnableCpuMemArena = forSequences,
             };
             options.AddSessionConfigEntry("session.intra_op.allow_spinning", "0");
             options.AddSessionConfigEntry("session.inter_op.allow_spinning", "0");
@@ -241,6 +248,18 @@ namespace TemporalIK.Inference
         public void RunSequence(ReadOnlyMemory<float> x, Memory<float> y, int chunkFrames = DefaultChunkFrames)
         {
             ThrowIfDisposed();
+            int state = Layers * HiddenSize;
+            RunSequence(x, y, new float[state], new float[state], chunkFrames);
+        }
+
+        /// <summary>
+        /// Runs a sequence of one row from the state in <paramref name="hidden"/> and <paramref name="cell"/>
+        /// ([layers, 1, hidden] each), and leaves the state after the last tick there, so that consecutive calls
+        /// continue one sequence (the stepping state is not touched).
+        /// </summary>
+        public void RunSequence(ReadOnlyMemory<float> x, Memory<float> y, float[] hidden, float[] cell, int chunkFrames = DefaultChunkFrames)
+        {
+            ThrowIfDisposed();
             if (x.Length % InputSize != 0)
                 throw new ArgumentException($"input length {x.Length} is not a whole number of {InputSize}-feature frames", nameof(x));
             int frames = x.Length / InputSize;
@@ -248,13 +267,18 @@ namespace TemporalIK.Inference
                 throw new ArgumentException($"output holds {y.Length} values; {frames} frames need {frames * OutputSize}", nameof(y));
             if (chunkFrames < 1)
                 throw new ArgumentOutOfRangeException(nameof(chunkFrames), chunkFrames, "chunk must hold at least one frame");
-
-            if (m_SingleTick) chunkFrames = 1;
             int state = Layers * HiddenSize;
+            if (hidden == null || cell == null || hidden.Length != state || cell.Length != state)
+                throw new ArgumentException($"the state arrays must hold {Layers} x 1 x {HiddenSize} = {state} values each");
+            if (frames == 0) return;
+            if (m_SingleTick) chunkFrames = 1;
+
+            var session = SequenceSession();
             var stateShape = new long[] { Layers, 1, HiddenSize };
-            var h = new[] { new float[state], new float[state] };
-            var c = new[] { new float[state], new float[state] };
+            var h = new[] { hidden, new float[state] };
+            var c = new[] { cell, new float[state] };
             var values = new OrtValue[4];
+            int current = 0;
             try
             {
                 for (int i = 0; i < 2; i++)
@@ -262,7 +286,8 @@ namespace TemporalIK.Inference
                     values[i] = OrtValue.CreateTensorValueFromMemory(h[i], stateShape);
                     values[2 + i] = OrtValue.CreateTensorValueFromMemory(c[i], stateShape);
                 }
-                int current = 0;
+                var inputs = new OrtValue[3];
+                var outputs = new OrtValue[3];
                 for (int start = 0; start < frames; start += chunkFrames)
                 {
                     int n = Math.Min(chunkFrames, frames - start);
@@ -271,8 +296,13 @@ namespace TemporalIK.Inference
                     using (var xv = OrtValue.CreateTensorValueFromMemory(OrtMemoryInfo.DefaultInstance, xs, new long[] { 1, n, InputSize }))
                     using (var yv = OrtValue.CreateTensorValueFromMemory(OrtMemoryInfo.DefaultInstance, ys, new long[] { 1, n, OutputSize }))
                     {
-                        m_Session.Run(m_RunOptions, s_InputNames, new[] { xv, values[current], values[2 + current] },
-                            s_OutputNames, new[] { yv, values[1 - current], values[3 - current] });
+                        inputs[0] = xv;
+                        inputs[1] = values[current];
+                        inputs[2] = values[2 + current];
+                        outputs[0] = yv;
+                        outputs[1] = values[1 - current];
+                        outputs[2] = values[3 - current];
+                        session.Run(m_RunOptions, s_InputNames, inputs, s_OutputNames, outputs);
                     }
                     current ^= 1;
                 }
@@ -280,6 +310,11 @@ namespace TemporalIK.Inference
             finally
             {
                 foreach (var v in values) v?.Dispose();
+            }
+            if (current == 1)
+            {
+                Array.Copy(h[1], hidden, state);
+                Array.Copy(c[1], cell, state);
             }
         }
 
@@ -291,6 +326,17 @@ namespace TemporalIK.Inference
             Release();
         }
 
+        InferenceSession SequenceSession()
+        {
+            if (m_Model == null) return m_Session; // wrapping a caller's session: use it for both
+            if (m_SequenceSession == null)
+            {
+                m_SequenceSession = CreateSession(m_Model, ModelName, true, out var options);
+                options.Dispose();
+            }
+            return m_SequenceSession;
+        }
+
         void Release()
         {
             foreach (var b in m_Bindings) b?.Dispose();
@@ -300,13 +346,14 @@ namespace TemporalIK.Inference
             foreach (var v in m_CValues) v?.Dispose();
             m_RunOptions?.Dispose();
             if (m_OwnsSession) m_Session.Dispose();
+            m_SequenceSession?.Dispose();
             m_Options?.Dispose();
         }
 
-        static InferenceSession CreateSession(byte[] model, string modelName, out SessionOptions options)
+        static InferenceSession CreateSession(byte[] model, string modelName, bool forSequences, out SessionOptions options)
         {
             if (model == null) throw new ArgumentNullException(nameof(model));
-            options = CreateSessionOptions();
+            options = CreateSessionOptions(forSequences);
             try
             {
                 return new InferenceSession(model, options);

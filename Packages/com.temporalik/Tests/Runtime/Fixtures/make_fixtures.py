@@ -5,8 +5,9 @@ ModelMetadata is tested against a real file. Run once, from anywhere, and commit
 
     /usr/bin/python3 -s Packages/com.temporalik/Tests/Runtime/Fixtures/make_fixtures.py [--layouts DIR]
 
---layouts DIR reads paper.json and head-aligned.json (layout objects written by the C# feature sets'
-Describe()) instead of the built-in copies below. Random weights with a fixed seed; the models are tiny
+The layouts come from paper.layout.json and head-aligned.layout.json beside this script: the objects the C#
+feature sets' Describe() writes (FeatureSetFactory.Create(name).Describe().ToJson(false)); refresh them when a
+layout changes. --layouts DIR reads them from DIR instead. Random weights with a fixed seed; the models are tiny
 (hidden 8 or 4) so all fixtures stay far below 200 KB.
 
 --bench-model PATH writes one report-sized model (2 x 64, the given layout) for benchmarks; not committed.
@@ -28,50 +29,26 @@ JOINTS = ["Hips", "Spine", "Spine1", "Neck", "Head",
           "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase",
           "RightUpLeg", "RightLeg", "RightFoot", "RightToeBase"]
 PARENTS = [-1, 0, 1, 2, 3, 2, 5, 6, 7, 2, 9, 10, 11, 0, 13, 14, 15, 0, 17, 18, 19]
-# A rough rest pose at body size 1 (head height 1): metres / standing head height.
-REST = [[0, 0.55, 0], [0, 0.06, 0], [0, 0.12, 0], [0, 0.16, 0], [0, 0.06, 0],
+# A rough rest pose at body size 1: the Head is 1 above the toes (metres / standing head height).
+REST = [[0, 0.56, 0], [0, 0.06, 0], [0, 0.12, 0], [0, 0.18, 0], [0, 0.08, 0],
         [-0.03, 0.12, 0], [-0.1, 0, 0], [-0.17, 0, 0], [-0.15, 0, 0],
         [0.03, 0.12, 0], [0.1, 0, 0], [0.17, 0, 0], [0.15, 0, 0],
         [-0.06, -0.03, 0], [0, -0.25, 0], [0, -0.25, 0], [0, -0.03, 0.08],
         [0.06, -0.03, 0], [0, -0.25, 0], [0, -0.25, 0], [0, -0.03, 0.08]]
 
 
-def entries(items):
-    out, offset = [], 0
-    for name, size, kind in items:
-        out.append({"name": name, "offset": offset, "size": size, "kind": kind})
-        offset += size
-    return out, offset
-
-
-def paper_layout():
-    inputs = []
-    for d in ("head", "leftHand", "rightHand"):
-        inputs += [(d + ".position", 3, "position"), (d + ".rotation", 6, "sincos")]
-    outputs = [("Hips.position", 3, "position")] + [(j + ".rotation", 6, "sincos") for j in JOINTS]
-    i, ni = entries(inputs)
-    o, no = entries(outputs)
-    return {"name": "paper", "inputSize": ni, "outputSize": no, "input": i, "output": o,
-            "worldXZ": {"input": [0, 2, 9, 11, 18, 20], "output": [0, 2]}}
-
-
-def head_aligned_layout():
-    inputs = [("head.height", 1, "height"), ("head.rotation", 6, "rotation6d"), ("head.velocity", 3, "velocity")]
-    for d in ("leftHand", "rightHand"):
-        inputs += [(d + ".position", 3, "position"), (d + ".rotation", 6, "rotation6d"), (d + ".velocity", 3, "velocity")]
-    inputs += [("heading.yawRate", 1, "yawRate")]
-    outputs = [("Hips.position", 3, "position")] + [(j + ".rotation", 6, "rotation6d") for j in JOINTS]
-    i, ni = entries(inputs)
-    o, no = entries(outputs)
-    return {"name": "head-aligned", "inputSize": ni, "outputSize": no, "input": i, "output": o,
-            "worldXZ": {"input": [], "output": []}}
+def layout(name, folder=None):
+    """The layout object the C# feature set's Describe() writes (kept beside this script as NAME.layout.json)."""
+    with open(os.path.join(folder or HERE, name + ".layout.json")) as f:
+        return json.load(f)
 
 
 class Lstm(torch.nn.Module):
     """The contract's graph: normalisation baked in, LSTM with explicit state, a dense output layer."""
 
-    def __init__(self, f_in, f_out, layers, hidden):
+    def __init__(self, f_in, f_out, layers, hidden, normalise=True):
         super().__init__()
+        self.normalise = normalise
         self.lstm = torch.nn.LSTM(f_in, hidden, layers, batch_first=True)
         self.dense = torch.nn.Linear(hidden, f_out)
         self.register_buffer("x_mean", torch.randn(f_in) * 0.1)
@@ -80,6 +57,9 @@ class Lstm(torch.nn.Module):
         self.register_buffer("y_std", torch.rand(f_out) * 0.5 + 0.5)
 
     def forward(self, x, h0, c0):
+        if not self.normalise:  # the refused fixtures: smaller without it, and it plays no part in their tests
+            z, (hn, cn) = self.lstm(x, (h0, c0))
+            return self.dense(z), hn, cn
         z, (hn, cn) = self.lstm((x - self.x_mean) / self.x_std, (h0, c0))
         return self.dense(z) * self.y_std + self.y_mean, hn, cn
 
@@ -90,7 +70,7 @@ def metadata(layout, layers, hidden, **overrides):
         "formatVersion": 1,
         "frameRate": 50,
         "features": layout,
-        "skeleton": {"joints": JOINTS, "parents": PARENTS, "restOffsets": REST, "bodySize": 1.0},
+        "skeleton": {"joints": JOINTS, "parents": PARENTS, "restOffsets": REST, "bodySize": 1.6},
         "lstm": {"layers": layers, "hidden": hidden},
         "normalization": "baked",
         "training": {"data": "none (test fixture, random weights)", "command": "make_fixtures.py", "epochs": 0},
@@ -102,11 +82,11 @@ def metadata(layout, layers, hidden, **overrides):
 
 
 def export(path, layout, layers=2, hidden=8, f_in=None, f_out=None, names=("x", "h0", "c0", "y", "hn", "cn"),
-           meta=None, raw_meta=None, seed=1):
+           meta=None, raw_meta=None, seed=1, normalise=True):
     torch.manual_seed(seed)
     f_in = layout["inputSize"] if f_in is None else f_in
     f_out = layout["outputSize"] if f_out is None else f_out
-    model = Lstm(f_in, f_out, layers, hidden).eval()
+    model = Lstm(f_in, f_out, layers, hidden, normalise).eval()
     x = torch.zeros(1, 3, f_in)
     h = torch.zeros(layers, 1, hidden)
     buf = io.BytesIO()
@@ -147,15 +127,10 @@ def write_reference(onnx_path, layout, layers, hidden, seed, frames=6):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--layouts", help="folder with paper.json and head-aligned.json from the C# Describe()")
+    ap.add_argument("--layouts", help="folder with paper.layout.json and head-aligned.layout.json (default: beside this script)")
     ap.add_argument("--bench-model", help="write a report-sized 2x64 head-aligned model here and stop")
     args = ap.parse_args()
-    paper, aligned = paper_layout(), head_aligned_layout()
-    if args.layouts:
-        with open(os.path.join(args.layouts, "paper.json")) as f:
-            paper = json.load(f)
-        with open(os.path.join(args.layouts, "head-aligned.json")) as f:
-            aligned = json.load(f)
+    paper, aligned = layout("paper", args.layouts), layout("head-aligned", args.layouts)
     if args.bench_model:
         export(args.bench_model, aligned, layers=2, hidden=64)
         return
@@ -168,7 +143,7 @@ def main():
     write_reference(out("paper-2x8.onnx"), paper, layers=2, hidden=8, seed=1)
     export(out("head-aligned-2x8.onnx"), aligned, layers=2, hidden=8, seed=2)
     # One contract violation each (tiny: 1 layer of 4).
-    small = dict(layers=1, hidden=4)
+    small = dict(layers=1, hidden=4, normalise=False)
     export(out("bad-no-metadata.onnx"), paper, raw_meta=False, **small)
     export(out("bad-json.onnx"), paper, raw_meta="{\"format\": \"temporalik-model\", ", **small)
     export(out("bad-format.onnx"), paper, meta=metadata(paper, 1, 4, format="someone-elses-model"), **small)
@@ -179,6 +154,8 @@ def main():
     export(out("bad-output-size.onnx"), paper, f_out=128, meta=metadata(paper, 1, 4), **small)
     export(out("bad-hidden.onnx"), paper, meta=metadata(paper, 1, 16), **small)
     export(out("bad-names.onnx"), paper, names=("input", "h", "c", "output", "h_out", "c_out"), **small)
+    export(out("bad-layout-version.onnx"), paper, meta=metadata(dict(paper, version=7), 1, 4), **small)
+    export(out("bad-normalization.onnx"), paper, meta=metadata(paper, 1, 4, normalization="runtime"), **small)
     broken_skeleton = metadata(paper, 1, 4)
     broken_skeleton["skeleton"] = dict(broken_skeleton["skeleton"], parents=PARENTS[:-1])
     export(out("bad-skeleton.onnx"), paper, meta=broken_skeleton, **small)

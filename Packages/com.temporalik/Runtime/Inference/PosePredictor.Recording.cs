@@ -1,0 +1,198 @@
+using System;
+using System.Collections.Generic;
+using System.Numerics;
+using TemporalIK.Core.Features;
+using TemporalIK.Core.Kinematics;
+using TemporalIK.Core.Tracking;
+
+namespace TemporalIK.Inference
+{
+    public sealed partial class PosePredictor
+    {
+        /// <summary>Longest gap between two samples that offline prediction interpolates across (seconds).</summary>
+        public const double DefaultMaxInterpolationGap = 0.25;
+
+        /// <summary>Predicts a whole recording offline; see <see cref="PredictRecording(IReadOnlyList{TrackerFrame}, out DeviceTracking[], double)"/>.</summary>
+        public SkeletalMotion PredictRecording(TrackerRecording recording)
+        {
+            if (recording == null) throw new ArgumentNullException(nameof(recording));
+            return PredictRecording(recording.Frames, out _);
+        }
+
+        /// <summary>
+        /// Predicts a whole recording offline at the model's frame rate, from a fresh state (the stepping state of
+        /// this instance is not touched), through the whole-sequence path: the same results as stepping it tick by
+        /// tick, much faster.
+        /// </summary>
+        /// <remarks>
+        /// Ticks are <see cref="TickPeriod"/> apart from the first sample's time to the last's. Each tick's input is
+        /// interpolated between the samples around it (positions linear, rotations slerped) after the samples went
+        /// through calibration and the <see cref="TrackerInputGuard"/>. Repairs, documented: a sample with the same
+        /// time as the one before replaces it (the later wins); across a gap longer than
+        /// <paramref name="maxInterpolationGap"/> the devices are held at the last sample before it, flagged
+        /// <see cref="TrackingStatus.Held"/>. A time that is not finite or goes backwards is an error.
+        /// </remarks>
+        /// <param name="samples">The recording's samples in time order (device poses, runtime space).</param>
+        /// <param name="tracking">Per tick, how each device's pose was obtained.</param>
+        /// <param name="maxInterpolationGap">Longest gap, in seconds, interpolated across.</param>
+        /// <returns>The predicted motion on <see cref="Skeleton"/> at <see cref="FrameRate"/>; its frame 0 is at the first sample's time.</returns>
+        /// <exception cref="ArgumentException">No samples, or a time that is not finite or goes backwards (the message names the sample).</exception>
+        public SkeletalMotion PredictRecording(IReadOnlyList<TrackerFrame> samples, out DeviceTracking[] tracking,
+            double maxInterpolationGap = DefaultMaxInterpolationGap)
+        {
+            ThrowIfDisposed();
+            if (samples == null) throw new ArgumentNullException(nameof(samples));
+            if (samples.Count == 0) throw new ArgumentException("the recording has no samples", nameof(samples));
+            CheckTimes(samples);
+
+            double start = samples[0].Time, end = samples[samples.Count - 1].Time, period = TickPeriod;
+            long tickCount = (long)Math.Floor((end - start) * FrameRate + 1e-6) + 1;
+            int joints = CanonicalSkeleton.JointCount;
+            if (tickCount * joints > int.MaxValue)
+                throw new ArgumentException($"the recording lasts {end - start:0.#} s, more ticks than one motion can hold; split it", nameof(samples));
+            int ticks = (int)tickCount;
+
+            // A private pipeline: its own guard, encoder, decoder (which replays the encoder's ticks to get the same
+            // frames of reference) and recurrent state, so the real-time state of this instance stays as it was.
+            var guard = new TrackerInputGuard(m_BodySize, m_Guard.ExtrapolationSeconds);
+            var encoder = Metadata.CreateFeatureSet();
+            var decoder = Metadata.CreateFeatureSet();
+            encoder.BodySize = m_BodySize;
+            decoder.BodySize = m_BodySize;
+            var pose = new CanonicalPose(m_Skeleton);
+            var lastGood = new CanonicalPose(m_Skeleton);
+            int state = m_Lstm.Layers * m_Lstm.HiddenSize;
+            var h = new float[state];
+            var c = new float[state];
+            int chunk = Math.Min(ticks, LstmSession.DefaultChunkFrames);
+            int fin = m_Lstm.InputSize, fout = m_Lstm.OutputSize;
+            var x = new float[chunk * fin];
+            var y = new float[chunk * fout];
+            var scratch = new float[fin];
+            var frames = new TrackerFrame[chunk];
+
+            var positions = new Vector3[ticks * joints];
+            var rotations = new Quaternion[ticks * joints];
+            tracking = new DeviceTracking[ticks];
+
+            var cursor = new SampleCursor(this, guard, samples, maxInterpolationGap);
+            for (int first = 0; first < ticks; first += chunk)
+            {
+                int n = Math.Min(chunk, ticks - first);
+                for (int i = 0; i < n; i++)
+                {
+                    int k = first + i;
+                    cursor.At(start + k * period, out frames[i], out tracking[k]);
+                    encoder.EncodeInput(frames[i], x.AsSpan(i * fin, fin));
+                }
+                m_Lstm.RunSequence(x.AsMemory(0, n * fin), y.AsMemory(0, n * fout), h, c);
+                for (int i = 0; i < n; i++)
+                {
+                    int k = first + i;
+                    decoder.EncodeInput(frames[i], scratch);
+                    var output = new ReadOnlySpan<float>(y, i * fout, fout);
+                    bool ok = AllFinite(output);
+                    if (ok)
+                    {
+                        decoder.DecodeOutput(output, pose);
+                        ok = AllFinite(pose);
+                    }
+                    if (ok) CopyPose(pose, lastGood);
+                    var offsets = m_Skeleton.RestOffsets;
+                    int at = k * joints;
+                    positions[at] = lastGood.RootPosition;
+                    for (int j = 1; j < joints; j++) positions[at + j] = offsets[j];
+                    Array.Copy(lastGood.LocalRotations, 0, rotations, at, joints);
+                }
+            }
+            return new SkeletalMotion(m_Skeleton, FrameRate, ticks, positions, rotations);
+        }
+
+        static void CheckTimes(IReadOnlyList<TrackerFrame> samples)
+        {
+            double previous = double.NegativeInfinity;
+            for (int i = 0; i < samples.Count; i++)
+            {
+                double t = samples[i].Time;
+                if (double.IsNaN(t) || double.IsInfinity(t))
+                    throw new ArgumentException($"sample {i} has time {t}; every sample needs a finite time in seconds", nameof(samples));
+                if (t < previous)
+                    throw new ArgumentException($"sample {i} at {t:0.######} s comes before sample {i - 1} at {previous:0.######} s; " +
+                                                "times must not go backwards (sort the samples or fix the recording's clock)", nameof(samples));
+                previous = t;
+            }
+        }
+
+        /// <summary>Walks the samples in order through calibration and the guard, and interpolates ticks between them.</summary>
+        struct SampleCursor
+        {
+            readonly PosePredictor m_Owner;
+            readonly TrackerInputGuard m_Guard;
+            readonly IReadOnlyList<TrackerFrame> m_Samples;
+            readonly double m_MaxGap;
+            int m_Next;
+            TrackerFrame m_A, m_B;
+            DeviceTracking m_StatusA, m_StatusB;
+
+            public SampleCursor(PosePredictor owner, TrackerInputGuard guard, IReadOnlyList<TrackerFrame> samples, double maxGap)
+            {
+                m_Owner = owner;
+                m_Guard = guard;
+                m_Samples = samples;
+                m_MaxGap = maxGap;
+                m_Next = 1;
+                Prepare(owner, guard, samples[0], out m_A, out m_StatusA);
+                m_B = m_A;
+                m_StatusB = m_StatusA;
+            }
+
+            public void At(double time, out TrackerFrame frame, out DeviceTracking status)
+            {
+                // Advance until B is the first sample at or after the tick (or the last sample).
+                while (m_B.Time < time && m_Next < m_Samples.Count)
+                {
+                    m_A = m_B;
+                    m_StatusA = m_StatusB;
+                    Prepare(m_Owner, m_Guard, m_Samples[m_Next++], out m_B, out m_StatusB);
+                }
+                // Same-time samples: the later wins.
+                while (m_Next < m_Samples.Count && m_Samples[m_Next].Time == m_B.Time)
+                    Prepare(m_Owner, m_Guard, m_Samples[m_Next++], out m_B, out m_StatusB);
+
+                double gap = m_B.Time - m_A.Time;
+                if (time >= m_B.Time || gap <= 0)
+                {
+                    frame = m_B;
+                    frame.Time = time;
+                    status = m_StatusB;
+                }
+                else if (gap > m_MaxGap)
+                {
+                    frame = m_A;
+                    frame.Time = time;
+                    status = m_StatusA;
+                    for (int d = 0; d < 3; d++)
+                        if (status[(TrackerDevice)d] == TrackingStatus.Tracked) status[(TrackerDevice)d] = TrackingStatus.Held;
+                }
+                else
+                {
+                    TrackerFrameInterpolation.Interpolate(m_A, m_B, (float)((time - m_A.Time) / gap), time, out frame);
+                    status = DeviceTracking.Worst(m_StatusA, m_StatusB);
+                }
+            }
+
+            static void Prepare(PosePredictor owner, TrackerInputGuard guard, in TrackerFrame raw, out TrackerFrame clean, out DeviceTracking status)
+            {
+                if (owner.m_Calibration != null)
+                {
+                    owner.m_Calibration.Apply(raw, out var joints);
+                    guard.Apply(joints, out clean, out status);
+                }
+                else
+                {
+                    guard.Apply(raw, out clean, out status);
+                }
+            }
+        }
+    }
+}

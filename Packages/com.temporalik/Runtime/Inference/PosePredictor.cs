@@ -1,0 +1,251 @@
+using System;
+using System.IO;
+using System.Numerics;
+using TemporalIK.Core.Calibration;
+using TemporalIK.Core.Features;
+using TemporalIK.Core.Kinematics;
+using TemporalIK.Core.Tracking;
+
+namespace TemporalIK.Inference
+{
+    /// <summary>
+    /// Full-body poses from head and hand tracking with a Temporal IK model: one <see cref="Step"/> per model
+    /// tick carries the recurrent state and updates <see cref="Pose"/>; <see cref="PredictRecording(TrackerRecording)"/>
+    /// predicts a whole recording offline. The model's metadata is read and checked on load.
+    /// </summary>
+    /// <remarks>
+    /// <para>Per tick: device poses → calibration offsets (when set) → <see cref="TrackerInputGuard"/> (lost or
+    /// non-finite devices held, flagged in <see cref="Tracking"/>) → features → <see cref="LstmSession.Step"/> →
+    /// decode → forward kinematics. Nothing in it allocates. Step at the model's <see cref="FrameRate"/>; for
+    /// samples at any other rate use <see cref="FixedRateStepper"/>.</para>
+    /// <para>Not thread-safe: use an instance from one thread at a time. Separate instances are independent and
+    /// may run on separate threads. <see cref="Dispose"/> releases the ONNX Runtime bindings, tensors and session;
+    /// every later call throws <see cref="ObjectDisposedException"/>.</para>
+    /// <para>Never a NaN pose: inputs are guarded, and a tick whose network output is not finite keeps the
+    /// previous pose, resets the recurrent state and counts in <see cref="ModelFaults"/>.</para>
+    /// </remarks>
+    public sealed partial class PosePredictor : IDisposable
+    {
+        readonly LstmSession m_Lstm;
+        readonly IFeatureSet m_Features;
+        readonly TrackerInputGuard m_Guard;
+        readonly CanonicalPose m_Pose;
+        readonly CanonicalPose m_Decoded;
+        BodyCalibration m_Calibration;
+        Skeleton m_Skeleton;
+        float m_BodySize;
+        bool m_Disposed;
+
+        /// <summary>Loads a model file.</summary>
+        /// <param name="path">The .onnx file.</param>
+        /// <param name="calibration">The wearer's calibration (device offsets, body size), or null for none yet.</param>
+        /// <exception cref="ModelException">The model breaks the contract or its metadata cannot be honoured.</exception>
+        public static PosePredictor Load(string path, BodyCalibration calibration = null) =>
+            new PosePredictor(File.ReadAllBytes(path), Path.GetFileName(path), calibration);
+
+        /// <summary>Loads a model held in memory (a Unity TextAsset's bytes, a download).</summary>
+        /// <param name="model">The .onnx file's bytes.</param>
+        /// <param name="modelName">A name for messages, e.g. the file name.</param>
+        /// <param name="calibration">The wearer's calibration, or null: no device offsets, the model's reference body size.</param>
+        /// <exception cref="ModelException">The model breaks the contract or its metadata cannot be honoured.</exception>
+        public PosePredictor(byte[] model, string modelName = "model.onnx", BodyCalibration calibration = null)
+        {
+            m_Lstm = new LstmSession(model, modelName);
+            try
+            {
+                Metadata = ModelMetadata.Read(m_Lstm.Session, modelName);
+                m_Features = Metadata.CreateFeatureSet();
+                m_Guard = new TrackerInputGuard(Metadata.ReferenceBodySize);
+                m_Skeleton = ReferenceSkeleton.Scale(Metadata.ReferenceSkeleton, Metadata.ReferenceBodySize);
+                m_Pose = new CanonicalPose(m_Skeleton);
+                m_Decoded = new CanonicalPose(m_Skeleton);
+                m_BodySize = Metadata.ReferenceBodySize;
+                Calibration = calibration;
+            }
+            catch
+            {
+                m_Lstm.Dispose();
+                throw;
+            }
+        }
+
+        /// <summary>The model's checked metadata.</summary>
+        public ModelMetadata Metadata { get; }
+
+        /// <summary>Ticks per second the model must be stepped at.</summary>
+        public double FrameRate => Metadata.FrameRate;
+
+        /// <summary>Seconds between two model ticks.</summary>
+        public double TickPeriod => 1.0 / Metadata.FrameRate;
+
+        /// <summary>
+        /// The wearer's calibration: device-to-joint offsets applied to every sample, and the body size
+        /// (<see cref="BodyCalibration.Height"/>). Null: samples are used as joint poses and the body size is the
+        /// model's reference. Setting it allocates (the scaled skeleton); do it at calibration time, not per frame.
+        /// </summary>
+        public BodyCalibration Calibration
+        {
+            get => m_Calibration;
+            set
+            {
+                ThrowIfDisposed();
+                m_Calibration = value;
+                BodySize = value?.Height ?? Metadata.ReferenceBodySize;
+            }
+        }
+
+        /// <summary>
+        /// The wearer's standing head height in metres: features are normalised by it and the skeleton is the
+        /// model's reference scaled to it. Setting it allocates (the scaled skeleton).
+        /// </summary>
+        public float BodySize
+        {
+            get => m_BodySize;
+            set
+            {
+                ThrowIfDisposed();
+                if (!(value > 0.5f && value < 3f))
+                    throw new ArgumentOutOfRangeException(nameof(value), value, "body size (standing head height) must be between 0.5 and 3 metres");
+                if (value == m_BodySize && m_Features.BodySize == value) return;
+                m_BodySize = value;
+                m_Features.BodySize = value;
+                m_Guard.BodySize = value;
+                m_Skeleton = ReferenceSkeleton.Scale(Metadata.ReferenceSkeleton, value);
+                m_Pose.Skeleton = m_Skeleton;
+                m_Decoded.Skeleton = m_Skeleton;
+            }
+        }
+
+        /// <summary>The skeleton poses are on: the model's reference skeleton scaled to <see cref="BodySize"/>.</summary>
+        public Skeleton Skeleton => m_Skeleton;
+
+        /// <summary>
+        /// The pose of the last tick (root position, local rotations, global positions and rotations, in runtime
+        /// space). The same instance every tick, updated in place: copy what you keep.
+        /// </summary>
+        public CanonicalPose Pose
+        {
+            get
+            {
+                ThrowIfDisposed();
+                return m_Pose;
+            }
+        }
+
+        /// <summary>How each device's pose in the last tick was obtained (tracked, extrapolated, held, missing).</summary>
+        public DeviceTracking Tracking { get; private set; }
+
+        /// <summary>Ticks stepped since load or <see cref="Reset"/>.</summary>
+        public long StepCount { get; private set; }
+
+        /// <summary>Ticks whose network output was not finite (the previous pose was kept and the state reset).</summary>
+        public long ModelFaults { get; private set; }
+
+        /// <summary>
+        /// Runs one model tick on a sample of the three devices (runtime space, device poses; the calibration's
+        /// offsets turn them into joint poses). Updates <see cref="Pose"/> and <see cref="Tracking"/>.
+        /// Samples should be <see cref="TickPeriod"/> apart; velocities are taken from their times.
+        /// </summary>
+        public void Step(in TrackerFrame frame)
+        {
+            ThrowIfDisposed();
+            Prepare(frame, out var clean, out var tracking);
+            StepPrepared(clean, tracking);
+        }
+
+        /// <summary>Forgets the motion so far: zero recurrent state, no previous tick, no last good device poses.</summary>
+        public void Reset()
+        {
+            ThrowIfDisposed();
+            m_Lstm.ResetState();
+            m_Features.Reset();
+            m_Guard.Reset();
+            StepCount = 0;
+            Tracking = default;
+        }
+
+        /// <summary>Releases the ONNX Runtime bindings, tensors and session, in that order. Safe to call twice.</summary>
+        public void Dispose()
+        {
+            if (m_Disposed) return;
+            m_Disposed = true;
+            m_Lstm.Dispose();
+        }
+
+        /// <summary>Calibration offsets, then the guard: the frame the features may see.</summary>
+        internal void Prepare(in TrackerFrame raw, out TrackerFrame clean, out DeviceTracking tracking)
+        {
+            if (m_Calibration != null)
+            {
+                m_Calibration.Apply(raw, out var joints);
+                m_Guard.Apply(joints, out clean, out tracking);
+            }
+            else
+            {
+                m_Guard.Apply(raw, out clean, out tracking);
+            }
+        }
+
+        /// <summary>One tick on a frame that has been through <see cref="Prepare"/> (possibly resampled since).</summary>
+        internal void StepPrepared(in TrackerFrame clean, DeviceTracking tracking)
+        {
+            ThrowIfDisposed();
+            m_Features.EncodeInput(clean, m_Lstm.Input);
+            m_Lstm.Step();
+            StepCount++;
+            Tracking = tracking;
+            var output = m_Lstm.Output;
+            if (!AllFinite(output))
+            {
+                Fault();
+                return;
+            }
+            m_Features.DecodeOutput(output, m_Decoded);
+            if (!AllFinite(m_Decoded))
+            {
+                Fault();
+                return;
+            }
+            CopyPose(m_Decoded, m_Pose);
+        }
+
+        void Fault()
+        {
+            // A non-finite state would poison every later tick: start over, keep showing the last good pose.
+            ModelFaults++;
+            m_Lstm.ResetState();
+        }
+
+        internal static void CopyPose(CanonicalPose from, CanonicalPose to)
+        {
+            to.RootPosition = from.RootPosition;
+            Array.Copy(from.LocalRotations, to.LocalRotations, CanonicalSkeleton.JointCount);
+            Array.Copy(from.GlobalPositions, to.GlobalPositions, CanonicalSkeleton.JointCount);
+            Array.Copy(from.GlobalRotations, to.GlobalRotations, CanonicalSkeleton.JointCount);
+        }
+
+        static bool AllFinite(ReadOnlySpan<float> values)
+        {
+            float sum = 0;
+            foreach (var v in values) sum += v * 0; // NaN or infinity times 0 is NaN; finite times 0 is 0
+            return sum == 0;
+        }
+
+        static bool AllFinite(CanonicalPose pose)
+        {
+            float sum = 0;
+            for (int j = 0; j < CanonicalSkeleton.JointCount; j++)
+            {
+                var p = pose.GlobalPositions[j];
+                var q = pose.GlobalRotations[j];
+                sum += (p.X + p.Y + p.Z + q.X + q.Y + q.Z + q.W) * 0;
+            }
+            return sum == 0;
+        }
+
+        void ThrowIfDisposed()
+        {
+            if (m_Disposed) throw new ObjectDisposedException(nameof(PosePredictor));
+        }
+    }
+}
