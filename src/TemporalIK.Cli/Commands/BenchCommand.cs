@@ -87,6 +87,8 @@ namespace TemporalIK.Cli.Commands
             public double FrameP50Us { get; set; }
             public double FrameP99Us { get; set; }
             public double FrameBytesPerStep { get; set; }
+            public double DisplayFrameMeanUs { get; set; }
+            public double DisplayFrameBytes { get; set; }
             public double EncodeP50Us { get; set; }
             public double DecodeP50Us { get; set; }
             public int OfflineTicks { get; set; }
@@ -133,6 +135,7 @@ namespace TemporalIK.Cli.Commands
                 result.FrameP50Us = p50;
                 result.FrameP99Us = p99;
                 result.FrameBytesPerStep = perStep;
+                (result.DisplayFrameMeanUs, result.DisplayFrameBytes) = MeasureDisplayFrames(predictor, steps);
                 (result.EncodeP50Us, result.DecodeP50Us) = MeasureFeatures(predictor.Metadata, predictor.Skeleton, Math.Min(steps, 20_000));
 
                 Status(progress, $"offline recording ({offlineTicks:N0} samples at {predictor.FrameRate:0.#} Hz, PredictRecording)");
@@ -232,6 +235,40 @@ namespace TemporalIK.Cli.Commands
             return (Percentile(ticks, 0.50), Percentile(ticks, 0.99), (double)allocated / steps);
         }
 
+        // What a 90 Hz display loop pays per frame: one sample in (ticks run when due, 50 of 90 frames), one pose out.
+        static (double meanUs, double bytesPerFrame) MeasureDisplayFrames(PosePredictor predictor, int frames)
+        {
+            predictor.Reset();
+            var stepper = new FixedRateStepper(predictor);
+            var pose = new CanonicalPose(predictor.Skeleton);
+            var samples = new TrackerFrame[900];
+            for (int i = 0; i < samples.Length; i++) samples[i] = SyntheticFrame(i / 90.0);
+            void Frame(int i)
+            {
+                var sample = samples[i % samples.Length];
+                sample.Time = i / 90.0;
+                stepper.AddSample(sample);
+                stepper.Evaluate(sample.Time, pose, out _);
+            }
+            for (int i = 0; i < 900; i++) Frame(i);
+            var ticks = new long[frames];
+            long before = GC.GetAllocatedBytesForCurrentThread();
+            for (int i = 0; i < frames; i++)
+            {
+                long t0 = Stopwatch.GetTimestamp();
+                Frame(900 + i);
+                ticks[i] = Stopwatch.GetTimestamp() - t0;
+            }
+            long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
+            // Frames with a tick and frames without alternate, so a median says little: the mean without the
+            // slowest 1 % (the frames another process preempted on this shared machine).
+            Array.Sort(ticks);
+            int kept = Math.Max(1, (int)(frames * 0.99));
+            double sum = 0;
+            for (int i = 0; i < kept; i++) sum += ticks[i];
+            return (sum / kept * 1e6 / Stopwatch.Frequency, (double)allocated / frames);
+        }
+
         // The feature set alone, for the breakdown: encoding a tick, and decoding an output vector (with FK).
         static (double encode, double decode) MeasureFeatures(ModelMetadata metadata, TemporalIK.Core.Kinematics.Skeleton skeleton, int steps)
         {
@@ -316,6 +353,7 @@ namespace TemporalIK.Cli.Commands
             table.AddRow("reference bytes allocated per step", $"{r.ReferenceBytesPerStep:N0}", "");
             table.AddRow("reference / bound (p50)", $"{r.ReferenceRatio:F2}x", "");
             table.AddRow($"full frame p50 / p99 (PosePredictor.Step: features + inference + decode + FK, {r.FeatureSet})", $"{r.FrameP50Us:F1} / {r.FrameP99Us:F1} µs", "≤ 40 µs p50");
+            table.AddRow("display frame at 90 Hz, mean of the fastest 99 % (FixedRateStepper: sample in, ticks when due, pose out)", $"{r.DisplayFrameMeanUs:F1} µs, {r.DisplayFrameBytes:G3} bytes", "");
             table.AddRow("  of which: encode features / decode + FK (p50)", $"{r.EncodeP50Us:F2} / {r.DecodeP50Us:F2} µs", "");
             table.AddRow($"bytes allocated per full frame ({r.Steps:N0} steps)", $"{r.FrameBytesPerStep:G3}", "0");
             table.AddRow($"offline model only, {r.OfflineTicks:N0} ticks (LstmSession.RunSequence)", $"{r.OfflineFramesPerSecond:N0} frames/s ({r.OfflineSeconds:F2} s); {r.OfflineFramesPerCpuSecond:N0} per CPU second", "≥ 100,000 frames/s");
