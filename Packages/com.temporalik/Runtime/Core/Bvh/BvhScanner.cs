@@ -1,7 +1,9 @@
 using System;
 using System.Buffers;
+using System.Buffers.Binary;
 using System.Globalization;
 using System.IO;
+using System.Runtime.CompilerServices;
 using System.Text;
 
 namespace TemporalIK.Core.Bvh
@@ -13,9 +15,6 @@ namespace TemporalIK.Core.Bvh
     internal sealed class BvhScanner : IDisposable
     {
         const int k_BufferSize = 1 << 16;
-
-        /// <summary>A number shorter than this is parsed in place; the buffer is refilled first when fewer bytes remain.</summary>
-        const int k_NumberMargin = 64;
 
         readonly Stream m_Stream;
         readonly string m_Source;
@@ -29,8 +28,11 @@ namespace TemporalIK.Core.Bvh
 
         int m_Line = 1;
 
-        /// <summary>Stream offset of the first byte of the current line.</summary>
+        /// <summary>Stream offset of the first byte of the line that m_LinePos is on.</summary>
         long m_LineStart;
+
+        /// <summary>Buffer position up to which m_Line counts line breaks.</summary>
+        int m_LinePos;
 
         int m_TokenLine;
         int m_TokenColumn;
@@ -45,6 +47,7 @@ namespace TemporalIK.Core.Bvh
             if (m_End >= 3 && m_Buffer[0] == 0xEF && m_Buffer[1] == 0xBB && m_Buffer[2] == 0xBF)
             {
                 m_Pos = 3;
+                m_LinePos = 3;
                 m_LineStart = 3;
             }
         }
@@ -91,6 +94,8 @@ namespace TemporalIK.Core.Bvh
             int keep = m_End - keepFrom;
             if (keepFrom > 0)
             {
+                CountLines(keepFrom);
+                m_LinePos -= keepFrom;
                 Buffer.BlockCopy(m_Buffer, keepFrom, m_Buffer, 0, keep);
                 m_BufferBase += keepFrom;
                 m_Pos -= keepFrom;
@@ -127,15 +132,10 @@ namespace TemporalIK.Core.Bvh
                 if (m_Pos >= m_End && !Fill(m_Pos)) return false;
                 byte b = m_Buffer[m_Pos];
                 if (b > (byte)' ') return true;
-                if (b == (byte)'\n')
-                {
-                    m_Line++;
-                    m_LineStart = m_BufferBase + m_Pos + 1;
-                }
-                else if (b != (byte)' ' && b != (byte)'\t' && b != (byte)'\r')
+                if (((k_SeparatorBits >> b) & 1) == 0)
                 {
                     MarkToken();
-                    throw Error($"control character 0x{b:X2}", "text");
+                    throw Error($"control character 0x{b:X2}", "a space, tab or line break");
                 }
                 m_Pos++;
             }
@@ -143,6 +143,7 @@ namespace TemporalIK.Core.Bvh
 
         void MarkToken()
         {
+            CountLines(m_Pos);
             m_TokenLine = m_Line;
             m_TokenColumn = (int)(m_BufferBase + m_Pos - m_LineStart) + 1;
         }
@@ -285,7 +286,7 @@ namespace TemporalIK.Core.Bvh
         /// Reads <paramref name="count"/> numbers into a growing array (never sized from the header alone: capacity
         /// is bounded by what the rest of the stream could hold), then requires the end of the stream.
         /// </summary>
-        /// <param name="describeSlot">Names value k (frame and channel) for messages.</param>
+        /// <param name="describeSlot">Names value k (frame and channel) for messages; -1 names the declared total.</param>
         public float[] ReadValues(int count, Func<int, string> describeSlot)
         {
             long remaining = RemainingBytes;
@@ -293,77 +294,265 @@ namespace TemporalIK.Core.Bvh
             long bound = remaining >= 0 ? (remaining + 1) / 2 : 1 << 16;
             var values = new float[(int)Math.Min(count, Math.Max(bound, 0))];
             int n = 0;
-
-            byte[] buf = m_Buffer;
-            int pos = m_Pos, end = m_End;
             while (n < count)
             {
-                byte b;
-                for (;;)
+                bool handBack = false;
+                if (m_End - m_Pos > k_BlockLookahead)
                 {
-                    if (pos >= end)
-                    {
-                        m_Pos = pos;
-                        if (!Fill(pos))
-                        {
-                            MarkToken();
-                            throw Error("end of file", $"a number ({describeSlot(n)})");
-                        }
-                        buf = m_Buffer;
-                        pos = m_Pos;
-                        end = m_End;
-                        continue;
-                    }
-                    b = buf[pos];
-                    if (b > (byte)' ') break;
-                    if (b == (byte)'\n')
-                    {
-                        m_Line++;
-                        m_LineStart = m_BufferBase + pos + 1;
-                    }
-                    else if (b != (byte)' ' && b != (byte)'\t' && b != (byte)'\r')
-                    {
-                        m_Pos = pos;
-                        MarkToken();
-                        throw Error($"control character 0x{b:X2}", $"a number ({describeSlot(n)})");
-                    }
-                    pos++;
+                    n = ReadValuesFast(ref values, n, count, describeSlot, out handBack);
+                    if (n == count) break;
                 }
-                if (end - pos < k_NumberMargin && !m_Eof)
+                if (!handBack && !m_Eof && m_End - m_Pos <= k_BlockLookahead)
                 {
-                    m_Pos = pos;
-                    Fill(pos);
-                    buf = m_Buffer;
-                    pos = m_Pos;
-                    end = m_End;
+                    Fill(m_Pos);
+                    continue;
                 }
-
-                int used = BvhDecimal.ParseFloat(new ReadOnlySpan<byte>(buf, pos, end - pos), out float value);
-                int next = pos + (used < 0 ? -used : used);
-                if (used <= 0 || (next < end && buf[next] > (byte)' ') || (next == end && !m_Eof))
-                {
-                    // Malformed, out of range, or longer than the margin: take the whole token and decide on it.
-                    m_Pos = pos;
-                    value = ReadFloat($"a number ({describeSlot(n)})");
-                    buf = m_Buffer;
-                    pos = m_Pos;
-                    end = m_End;
-                }
-                else pos = next;
-
-                if (n == values.Length)
-                {
-                    // Grows only as data arrives; the stream bound above keeps this rare for files.
-                    Array.Resize(ref values, (int)Math.Min(count, Math.Max(16L, values.Length * 2L)));
-                }
+                // The last bytes of the stream, or a token the fast path handed back: one value the careful way.
+                float value = ReadOneValue(n, describeSlot);
+                if (n == values.Length) Grow(ref values, n + 1, count);
                 values[n++] = value;
             }
-            m_Pos = pos;
 
             var extra = NextToken();
             if (!extra.IsEmpty)
                 throw Error(Describe(extra), $"end of file after {describeSlot(-1)}");
             return values;
+        }
+
+        /// <summary>Bytes past a word's start that parsing a number starting in it may read.</summary>
+        const int k_WordLookahead = 8 + BvhDecimal.ShortLookahead + 8;
+
+        /// <summary>Bytes the block loop needs from a block's start.</summary>
+        const int k_BlockLookahead = 64 + k_WordLookahead;
+
+        /// <summary>Bit b set for the bytes b that may separate values: tab, LF, CR, space.</summary>
+        const ulong k_SeparatorBits = (1UL << 9) | (1UL << 10) | (1UL << 13) | (1UL << 32);
+
+        /// <summary>Room for <paramref name="needed"/> values, doubling, never past <paramref name="count"/>.</summary>
+        static void Grow(ref float[] values, int needed, int count) =>
+            // Grows only as data arrives; the stream bound keeps this rare for files.
+            Array.Resize(ref values, (int)Math.Min(count, Math.Max(Math.Max(16L, needed), values.Length * 2L)));
+
+        /// <summary>
+        /// The motion's hot loop, in two passes over a stretch of the buffer: first the start of every token, from a
+        /// 64-bit mask of the non-space bytes of each 64-byte block; then each number. Where one number starts does
+        /// not wait on parsing the one before, so the CPU overlaps several values.
+        /// Returns when all values are read, when the buffer runs short (m_Pos: where reading goes on), or with
+        /// <paramref name="handBack"/> set when the token at m_Pos needs <see cref="ReadOneValue"/>.
+        /// </summary>
+        int ReadValuesFast(ref float[] values, int n, int count, Func<int, string> describeSlot, out bool handBack)
+        {
+            handBack = false;
+            byte[] buf = m_Buffer;
+            int limit = m_End - k_BlockLookahead;
+            int from = m_Pos;
+            int previousEnd = m_Pos;
+            ulong carry = 0;
+            int b = m_Pos;
+            var starts = m_Starts ?? (m_Starts = new int[k_StartsPerPass + 64]);
+            while (b <= limit)
+            {
+                int found = FindStarts(buf, ref b, limit, ref carry, starts);
+                if (values.Length - n < found) Grow(ref values, n + found, count);
+                int take = Math.Min(found, count - n);
+                int parsed = ParseStarts(buf, m_End, from, new ReadOnlySpan<int>(starts, 0, take), new Span<float>(values, n, take));
+                n += parsed;
+                if (parsed < take)
+                {
+                    // An odd separator or token: the careful path reads from the end of the last value (and names
+                    // what is wrong).
+                    m_Pos = parsed > 0 ? TokenEnd(buf, starts[parsed - 1]) : previousEnd;
+                    handBack = true;
+                    return n;
+                }
+                if (parsed > 0) previousEnd = TokenEnd(buf, starts[parsed - 1]);
+                if (n == count)
+                {
+                    m_Pos = previousEnd;
+                    return n;
+                }
+            }
+            // Every byte before b that no value covers is a separator: go on from b, or after a value that runs past it.
+            if (b > previousEnd) CheckSeparators(previousEnd, b, n, describeSlot);
+            m_Pos = Math.Max(previousEnd, b);
+            return n;
+        }
+
+        /// <summary>The position after the token starting at <paramref name="start"/>.</summary>
+        static int TokenEnd(byte[] buf, int start)
+        {
+            int i = start;
+            while (buf[i] > (byte)' ') i++;
+            return i;
+        }
+
+        /// <summary>Token starts collected by one pass of <see cref="FindStarts"/>.</summary>
+        const int k_StartsPerPass = 2048;
+
+        int[] m_Starts;
+
+        /// <summary>
+        /// Writes the buffer positions where tokens start, block by block from <paramref name="b"/> (advanced) up to
+        /// <paramref name="limit"/>, until about <see cref="k_StartsPerPass"/> are found; returns how many.
+        /// </summary>
+        [MethodImpl(MethodImplOptions.NoInlining)] // its own register allocation: inlined, the loop spills
+        static int FindStarts(byte[] buf, ref int b, int limit, ref ulong carry, int[] starts)
+        {
+            int found = 0;
+            int block = b;
+            ulong previous = carry;
+            for (; block <= limit && found < k_StartsPerPass; block += 64)
+            {
+                ulong token = TokenBytes(buf, block) | (TokenBytes(buf, block + 8) << 8) | (TokenBytes(buf, block + 16) << 16)
+                    | (TokenBytes(buf, block + 24) << 24) | (TokenBytes(buf, block + 32) << 32) | (TokenBytes(buf, block + 40) << 40)
+                    | (TokenBytes(buf, block + 48) << 48) | (TokenBytes(buf, block + 56) << 56);
+                ulong mask = token & ~((token << 1) | previous);
+                previous = token >> 63;
+                while (mask != 0)
+                {
+                    starts[found++] = block + BitIndex(mask & (0UL - mask));
+                    mask &= mask - 1;
+                }
+            }
+            b = block;
+            carry = previous;
+            return found;
+        }
+
+        /// <summary>
+        /// Parses the numbers at <paramref name="found"/> token starts into <paramref name="values"/> from
+        /// <paramref name="n"/>, stopping at <paramref name="count"/> values or at a token for
+        /// <see cref="ReadOneValue"/>; returns how many it stored.
+        /// </summary>
+        [MethodImpl(MethodImplOptions.NoInlining)] // its own register allocation: inlined, the loop spills
+        static int ParseStarts(byte[] buf, int end, int from, ReadOnlySpan<int> starts, Span<float> values)
+        {
+            // Few locals, no calls on the common path and no out parameters, so the loop stays in registers.
+            int i = 0;
+            for (; i < values.Length && i < starts.Length; i++)
+            {
+                int start = starts[i];
+                // A single space is the usual separator; otherwise check the run of bytes up to 0x20 before it.
+                if (start > from && buf[start - 1] != (byte)' ')
+                {
+                    int q = start - 1;
+                    while (q >= from && buf[q] <= (byte)' ' && ((k_SeparatorBits >> buf[q]) & 1) != 0) q--;
+                    if (q >= from && buf[q] <= (byte)' ') break;
+                }
+                long word = BvhDecimal.ParseWord(buf, start);
+                if (word < 0)
+                {
+                    word = ParseOther(buf, end, start);
+                    if (word < 0) break;
+                }
+                values[i] = BitConverter.Int32BitsToSingle((int)word);
+            }
+            return i;
+        }
+
+        /// <summary>
+        /// A number <see cref="BvhDecimal.ParseWord"/> does not take, packed the same way (float bits, length above);
+        /// -1 when malformed, out of range, or running past the buffered bytes: the caller decides on the whole token.
+        /// </summary>
+        [MethodImpl(MethodImplOptions.NoInlining)]
+        static long ParseOther(byte[] buf, int end, int start)
+        {
+            if (!BvhDecimal.TryParseShort(buf, start, out float value, out int length))
+            {
+                int used = BvhDecimal.ParseFloat(new ReadOnlySpan<byte>(buf, start, end - start), out value);
+                length = used < 0 ? -used : used;
+                if (used <= 0 || start + length >= end || buf[start + length] > (byte)' ') return -1;
+            }
+            return ((long)length << 32) | (uint)BitConverter.SingleToInt32Bits(value);
+        }
+
+        /// <summary>Bit j set where byte j of the 8 at <paramref name="p"/> is above 0x20 (part of a token).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static ulong TokenBytes(byte[] buf, int p)
+        {
+            ulong x = BinaryPrimitives.ReadUInt64LittleEndian(new ReadOnlySpan<byte>(buf, p, 8));
+            // 0x80 in each byte above 0x20. A byte from 0xA1 up carries into the next and may flag it too; it is
+            // part of a token itself, and that token is not a number, so the error is raised all the same ...
+            ulong high = ((x + 0x5F5F5F5F5F5F5F5FUL) | x) & 0x8080808080808080UL;
+            // ... gathered into the top byte (bit 8j + 7 moves to bit 56 + j; no two terms meet) and brought down.
+            return (high * 0x0002040810204081UL) >> 56;
+        }
+
+        /// <summary>Index of the only set bit (de Bruijn multiply: netstandard2.1 has no BitOperations).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static int BitIndex(ulong bit) => s_DeBruijn[(int)((bit * 0x03F79D71B4CB0A89UL) >> 58)];
+
+        static ReadOnlySpan<byte> s_DeBruijn => new byte[]
+        {
+            0, 1, 48, 2, 57, 49, 28, 3, 61, 58, 50, 42, 38, 29, 17, 4,
+            62, 55, 59, 36, 53, 51, 43, 22, 45, 39, 33, 30, 24, 18, 12, 5,
+            63, 47, 56, 27, 60, 41, 37, 16, 54, 35, 52, 21, 44, 32, 23, 11,
+            46, 26, 40, 15, 34, 20, 31, 10, 25, 14, 19, 9, 13, 8, 7, 6,
+        };
+
+        /// <summary>Buffer bytes [from, to), known to be at most 0x20, must be tab, LF, CR or space.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        void CheckSeparators(int from, int to, int n, Func<int, string> describeSlot)
+        {
+            byte[] buf = m_Buffer;
+            for (int q = from; q < to; q++)
+            {
+                if (((k_SeparatorBits >> buf[q]) & 1) == 0)
+                {
+                    m_Pos = q;
+                    MarkToken();
+                    throw Error($"control character 0x{buf[q]:X2}", $"a space, tab or line break ({describeSlot(n)})");
+                }
+            }
+        }
+
+        /// <summary>Skips separators and reads one value with full checks; for the stream's tail and odd tokens.</summary>
+        float ReadOneValue(int n, Func<int, string> describeSlot)
+        {
+            if (!SkipSpace())
+            {
+                MarkToken();
+                throw Error("end of file", $"a number ({describeSlot(n)})");
+            }
+            int used = BvhDecimal.ParseFloat(new ReadOnlySpan<byte>(m_Buffer, m_Pos, m_End - m_Pos), out float value);
+            int next = m_Pos + (used < 0 ? -used : used);
+            if (used > 0 && ((next < m_End && m_Buffer[next] <= (byte)' ') || (next == m_End && m_Eof)))
+            {
+                m_Pos = next;
+                return value;
+            }
+            // Malformed, out of range, or longer than the buffered bytes: take the whole token and decide on it.
+            return ReadFloat($"a number ({describeSlot(n)})");
+        }
+
+        /// <summary>
+        /// Brings the line count up to buffer position <paramref name="upTo"/>. Lines are counted lazily, before
+        /// bytes leave the buffer and when a position is marked, so the motion loop never looks for line breaks.
+        /// </summary>
+        void CountLines(int upTo)
+        {
+            int from = m_LinePos;
+            if (upTo <= from) return;
+            byte[] buf = m_Buffer;
+            int lines = 0;
+            int i = from;
+            for (; i + 8 <= upTo; i += 8)
+            {
+                ulong y = BinaryPrimitives.ReadUInt64LittleEndian(new ReadOnlySpan<byte>(buf, i, 8)) ^ 0x0A0A0A0A0A0A0A0AUL;
+                // 0x80 in each zero byte of y, i.e. each LF of the text (carry-free).
+                ulong zero = ~((((y & 0x7F7F7F7F7F7F7F7FUL) + 0x7F7F7F7F7F7F7F7FUL) | y)) & 0x8080808080808080UL;
+                lines += (int)(((zero >> 7) * 0x0101010101010101UL) >> 56);
+            }
+            for (; i < upTo; i++)
+                if (buf[i] == (byte)'\n') lines++;
+            if (lines > 0)
+            {
+                m_Line += lines;
+                int last = upTo - 1;
+                while (buf[last] != (byte)'\n') last--;
+                m_LineStart = m_BufferBase + last + 1;
+            }
+            m_LinePos = upTo;
         }
     }
 }
