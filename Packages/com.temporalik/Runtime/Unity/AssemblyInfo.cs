@@ -1,0 +1,4 @@
+using System.Runtime.CompilerServices;
+
+[assembly: InternalsVisibleTo("TemporalIK.Editor")]
+[assembly: InternalsVisibleTo("TemporalIK.Editor.Tests")]

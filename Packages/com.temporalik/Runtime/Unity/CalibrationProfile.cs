@@ -1,0 +1,89 @@
+using System;
+using TemporalIK.Core.Calibration;
+using UnityEngine;
+
+namespace TemporalIK.Unity
+{
+    /// <summary>
+    /// A saved calibration of one user: device-to-joint offsets, standing head height and arm span. Made by the
+    /// calibration window (Window ▸ Temporal IK ▸ Calibration) or at run time with <see cref="Store"/>.
+    /// </summary>
+    [CreateAssetMenu(menuName = "Temporal IK/Calibration Profile", fileName = "CalibrationProfile")]
+    [HelpURL(HelpUrls.Calibration)]
+    public sealed class CalibrationProfile : ScriptableObject
+    {
+        [SerializeField, Tooltip("Standing head height (Head joint above the floor), metres.")]
+        float m_Height = 1.6f;
+
+        [SerializeField, Tooltip("Wrist-to-wrist distance in the T-pose, metres (0: unknown).")]
+        float m_ArmSpan;
+
+        [SerializeField] Vector3 m_HeadPosition;
+        [SerializeField] Quaternion m_HeadRotation = Quaternion.identity;
+        [SerializeField] Vector3 m_LeftHandPosition;
+        [SerializeField] Quaternion m_LeftHandRotation = Quaternion.identity;
+        [SerializeField] Vector3 m_RightHandPosition;
+        [SerializeField] Quaternion m_RightHandRotation = Quaternion.identity;
+
+        [SerializeField, Tooltip("Which devices and plug-in the offsets were measured with; offsets differ between plug-ins.")]
+        string m_Devices = "";
+
+        [SerializeField, Tooltip("When the T-pose was captured (UTC, ISO 8601).")]
+        string m_CapturedAt = "";
+
+        /// <summary>Standing head height, metres (0.5 to 3).</summary>
+        public float Height
+        {
+            get => m_Height;
+            set
+            {
+                if (!(value > 0.5f && value < 3f)) throw new ArgumentOutOfRangeException(nameof(value), value, "standing head height must be between 0.5 and 3 metres");
+                m_Height = value;
+            }
+        }
+
+        /// <summary>Wrist-to-wrist distance in the T-pose, metres.</summary>
+        public float ArmSpan => m_ArmSpan;
+
+        /// <summary>The devices and plug-in the offsets were measured with.</summary>
+        public string Devices => m_Devices;
+
+        /// <summary>When the T-pose was captured (UTC, ISO 8601), or empty.</summary>
+        public string CapturedAt => m_CapturedAt;
+
+        /// <summary>Whether a T-pose has been stored (otherwise the offsets are zero and only the height is set).</summary>
+        public bool IsCalibrated => m_CapturedAt.Length > 0;
+
+        /// <summary>The calibration for the runtime; allocates, call it when the profile changes, not per frame.</summary>
+        public BodyCalibration ToBodyCalibration() => new BodyCalibration(
+            Offset(m_HeadPosition, m_HeadRotation),
+            Offset(m_LeftHandPosition, m_LeftHandRotation),
+            Offset(m_RightHandPosition, m_RightHandRotation),
+            m_Height,
+            Mathf.Max(0f, m_ArmSpan));
+
+        /// <summary>Stores a calibration, with a note on the devices it was measured with.</summary>
+        public void Store(BodyCalibration calibration, string devices)
+        {
+            if (calibration == null) throw new ArgumentNullException(nameof(calibration));
+            m_Height = calibration.Height;
+            m_ArmSpan = calibration.ArmSpan;
+            m_HeadPosition = calibration.Head.Position.ToUnity();
+            m_HeadRotation = calibration.Head.Rotation.ToUnity();
+            m_LeftHandPosition = calibration.LeftHand.Position.ToUnity();
+            m_LeftHandRotation = calibration.LeftHand.Rotation.ToUnity();
+            m_RightHandPosition = calibration.RightHand.Position.ToUnity();
+            m_RightHandRotation = calibration.RightHand.Rotation.ToUnity();
+            m_Devices = devices ?? "";
+            m_CapturedAt = DateTime.UtcNow.ToString("yyyy-MM-dd'T'HH:mm:ss'Z'", System.Globalization.CultureInfo.InvariantCulture);
+        }
+
+        static DeviceOffset Offset(Vector3 position, Quaternion rotation)
+        {
+            var q = rotation.ToNumerics();
+            // A freshly created asset may hold a zero quaternion; treat it as no rotation.
+            q = q.LengthSquared() > 1e-6f ? System.Numerics.Quaternion.Normalize(q) : System.Numerics.Quaternion.Identity;
+            return new DeviceOffset(position.ToNumerics(), q);
+        }
+    }
+}
