@@ -12,8 +12,8 @@ namespace TemporalIK.Inference
     /// <remarks>
     /// <para>Ticks fall on multiples of the model's period in the samples' clock (t_k = k / frame rate). A tick is
     /// run as soon as a sample at or after it arrives: its input is interpolated between the two samples around
-    /// it (positions linear, rotations slerped), after each sample went through calibration and the
-    /// <see cref="TrackerInputGuard"/>.</para>
+    /// it (positions linear, rotations slerped), after each sample went through the
+    /// <see cref="TrackerInputGuard"/> and the calibration.</para>
     /// <para><see cref="Evaluate"/> shows the body as it was one tick before the display time, interpolated
     /// between the two tick outputs around that moment: the <b>added latency is one model tick</b>
     /// (<see cref="AddedLatency"/>, 20 ms at 50 Hz), the price of never extrapolating the network's output. It

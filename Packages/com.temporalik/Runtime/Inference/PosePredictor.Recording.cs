@@ -27,7 +27,7 @@ namespace TemporalIK.Inference
         /// <remarks>
         /// Ticks are <see cref="TickPeriod"/> apart from the first sample's time to the last's. Each tick's input is
         /// interpolated between the samples around it (positions linear, rotations slerped) after the samples went
-        /// through calibration and the <see cref="TrackerInputGuard"/>. Repairs, documented: a sample with the same
+        /// through the <see cref="TrackerInputGuard"/> and the calibration. Repairs, documented: a sample with the same
         /// time as the one before replaces it (the later wins); across a gap longer than
         /// <paramref name="maxInterpolationGap"/> the devices are held at the last sample before it, flagged
         /// <see cref="TrackingStatus.Held"/>. A time that is not finite or goes backwards is an error.
@@ -123,7 +123,7 @@ namespace TemporalIK.Inference
             }
         }
 
-        /// <summary>Walks the samples in order through calibration and the guard, and interpolates ticks between them.</summary>
+        /// <summary>Walks the samples in order through the guard and the calibration, and interpolates ticks between them.</summary>
         struct SampleCursor
         {
             readonly PosePredictor m_Owner;
@@ -181,18 +181,8 @@ namespace TemporalIK.Inference
                 }
             }
 
-            static void Prepare(PosePredictor owner, TrackerInputGuard guard, in TrackerFrame raw, out TrackerFrame clean, out DeviceTracking status)
-            {
-                if (owner.m_Calibration != null)
-                {
-                    owner.m_Calibration.Apply(raw, out var joints);
-                    guard.Apply(joints, out clean, out status);
-                }
-                else
-                {
-                    guard.Apply(raw, out clean, out status);
-                }
-            }
+            static void Prepare(PosePredictor owner, TrackerInputGuard guard, in TrackerFrame raw, out TrackerFrame clean, out DeviceTracking status) =>
+                PosePredictor.Prepare(guard, owner.m_Calibration, raw, out clean, out status);
         }
     }
 }

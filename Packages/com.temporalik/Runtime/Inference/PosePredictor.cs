@@ -14,8 +14,8 @@ namespace TemporalIK.Inference
     /// predicts a whole recording offline. The model's metadata is read and checked on load.
     /// </summary>
     /// <remarks>
-    /// <para>Per tick: device poses → calibration offsets (when set) → <see cref="TrackerInputGuard"/> (lost or
-    /// non-finite devices held, flagged in <see cref="Tracking"/>) → features → <see cref="LstmSession.Step"/> →
+    /// <para>Per tick: device poses → <see cref="TrackerInputGuard"/> (lost or non-finite devices held, flagged in
+    /// <see cref="Tracking"/>) → calibration offsets (when set) → features → <see cref="LstmSession.Step"/> →
     /// decode → forward kinematics. Nothing in it allocates. Step at the model's <see cref="FrameRate"/>; for
     /// samples at any other rate use <see cref="FixedRateStepper"/>.</para>
     /// <para>Not thread-safe: use an instance from one thread at a time. Separate instances are independent and
@@ -172,18 +172,21 @@ namespace TemporalIK.Inference
             m_Lstm.Dispose();
         }
 
-        /// <summary>Calibration offsets, then the guard: the frame the features may see.</summary>
-        internal void Prepare(in TrackerFrame raw, out TrackerFrame clean, out DeviceTracking tracking)
+        /// <summary>The guard, then the calibration offsets: the frame the features may see.</summary>
+        internal void Prepare(in TrackerFrame raw, out TrackerFrame clean, out DeviceTracking tracking) =>
+            Prepare(m_Guard, m_Calibration, raw, out clean, out tracking);
+
+        // Guard first, so the offsets always meet finite poses with unit rotations (an offset applied through a
+        // rotation of another length would scale it); a held device pose then gives its held joint pose.
+        static void Prepare(TrackerInputGuard guard, BodyCalibration calibration, in TrackerFrame raw, out TrackerFrame clean, out DeviceTracking tracking)
         {
-            if (m_Calibration != null)
+            if (calibration == null)
             {
-                m_Calibration.Apply(raw, out var joints);
-                m_Guard.Apply(joints, out clean, out tracking);
+                guard.Apply(raw, out clean, out tracking);
+                return;
             }
-            else
-            {
-                m_Guard.Apply(raw, out clean, out tracking);
-            }
+            guard.Apply(raw, out var devices, out tracking);
+            calibration.Apply(devices, out clean);
         }
 
         /// <summary>One tick on a frame that has been through <see cref="Prepare"/> (possibly resampled since).</summary>

@@ -90,6 +90,25 @@ namespace TemporalIK.Tests.Inference
         }
 
         [Test]
+        public void CalibrationOffsetsTurnDevicePosesIntoJointPoses()
+        {
+            var headOffset = new TemporalIK.Core.Calibration.DeviceOffset(new Vector3(0, -0.08f, -0.09f), Quaternion.CreateFromAxisAngle(Vector3.UnitX, 0.1f));
+            var handOffset = new TemporalIK.Core.Calibration.DeviceOffset(new Vector3(0, 0, -0.12f), Quaternion.Identity);
+            var calibration = new BodyCalibration(headOffset, handOffset, handOffset, 1.6f, 1.6f);
+            using var calibrated = Open(calibration: calibration);
+            using var joints = Open(calibration: BodyCalibration.Uncalibrated(1.6f));
+            for (int k = 0; k < 30; k++)
+            {
+                var devices = Tick(k);
+                devices.Head.Rotation *= 3; // a rotation of another length must not scale the offset
+                calibrated.Step(devices);
+                calibration.Apply(Tick(k), out var jointFrame);
+                joints.Step(jointFrame);
+            }
+            Assert.That(MaxDistance(calibrated.Pose, joints.Pose), Is.LessThan(1e-5f));
+        }
+
+        [Test]
         public void ResetStartsOverAsAFreshPredictor()
         {
             using var fresh = Open();

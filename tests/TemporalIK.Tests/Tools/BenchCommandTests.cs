@@ -1,0 +1,26 @@
+using NUnit.Framework;
+using TemporalIK.Cli.Commands;
+
+namespace TemporalIK.Tests.Tools
+{
+    /// <summary><c>temporalik bench</c> on the small fixture model: every figure is measured, and the bound paths allocate nothing.</summary>
+    public class BenchCommandTests
+    {
+        [Test]
+        public void MeasuresEveryFigureAndTheBoundPathsAllocateNothing()
+        {
+            var model = TestData.PackageFile("Tests/Runtime/Fixtures/head-aligned-2x8.onnx");
+            var r = BenchCommand.Run(model, steps: 1000, offlineTicks: 200, progress: false);
+            Assert.That(r.StepP50Us, Is.GreaterThan(0));
+            Assert.That(r.StepBytesPerStep, Is.EqualTo(0));
+            Assert.That(r.FrameBytesPerStep, Is.EqualTo(0));
+            Assert.That(r.DisplayFrameBytes, Is.EqualTo(0));
+            Assert.That(r.ReferenceBytesPerStep, Is.GreaterThan(0), "the common path allocates tensors per call");
+            Assert.That(r.ReferenceRatio, Is.GreaterThan(0));
+            Assert.That(r.FrameP50Us, Is.GreaterThan(0));
+            Assert.That(r.OfflineFramesPerSecond, Is.GreaterThan(0));
+            Assert.That(r.RecordingFramesPerSecond, Is.GreaterThan(0));
+            Assert.That(r.FeatureSet, Is.EqualTo("head-aligned"));
+        }
+    }
+}
