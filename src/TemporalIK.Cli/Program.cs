@@ -21,6 +21,10 @@ namespace TemporalIK.Cli
             root.Subcommands.Add(BenchCommand.Create());
             root.Subcommands.Add(DatasetCommands.Create());
             root.Subcommands.Add(SynthCommand.Create());
+            root.Subcommands.Add(PredictCommand.Create());
+            root.Subcommands.Add(EvalCommand.Create());
+            root.Subcommands.Add(RenderCommand.Create());
+            root.Subcommands.Add(DemoCommand.Create());
             return root;
         }
     }

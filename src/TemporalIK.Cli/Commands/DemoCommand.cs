@@ -1,0 +1,68 @@
+using System;
+using System.CommandLine;
+using System.IO;
+using System.Linq;
+using Spectre.Console;
+using TemporalIK.Cli.Evaluation;
+using TemporalIK.Cli.Rendering;
+using TemporalIK.Core.Tracking;
+using TemporalIK.Inference;
+
+namespace TemporalIK.Cli.Commands
+{
+    /// <summary>
+    /// <c>temporalik demo</c>: the shipped model on the shipped sample recording (made from a CMU clip by FK):
+    /// writes the predicted BVH, a picture beside the mocap, and the evaluation figures, and says where.
+    /// </summary>
+    public static class DemoCommand
+    {
+        public static Command Create()
+        {
+            var output = new Option<DirectoryInfo>("--out", "-o") { Description = "Folder for the results.", DefaultValueFactory = _ => new DirectoryInfo("temporalik-demo") };
+            var model = new Option<FileInfo>("--model") { Description = "The .onnx model (default: the shipped model)." };
+            var command = new Command("demo", "Run the shipped model on the shipped sample recording; write a BVH, pictures and the evaluation.") { output, model };
+            command.SetAction(parse =>
+            {
+                var outDir = parse.GetValue(output).FullName;
+                Directory.CreateDirectory(outDir);
+                var modelPath = parse.GetValue(model)?.FullName ?? PackageAssets.DefaultModel;
+                var samples = PackageAssets.Samples;
+                var clip = Directory.GetFiles(samples, "*.bvh").OrderBy(f => f, StringComparer.Ordinal).First();
+                var recordingPath = Path.ChangeExtension(clip, ".trackers.csv");
+                AnsiConsole.MarkupLineInterpolated($"model     [bold]{modelPath}[/]");
+                AnsiConsole.MarkupLineInterpolated($"recording [bold]{recordingPath}[/] (tracker poses synthesised from the CMU clip {Path.GetFileName(clip)})");
+
+                // 1. Predict from the recording, exactly as `temporalik predict` does.
+                var recording = TrackerRecording.Read(recordingPath);
+                var predictedPath = Path.Combine(outDir, "predicted.bvh");
+                using (var predictor = PosePredictor.Load(modelPath))
+                {
+                    var motion = predictor.PredictRecording(recording);
+                    PredictCommand.Write(motion, predictedPath);
+                    AnsiConsole.MarkupLineInterpolated($"predicted {motion.FrameCount} frames ({motion.Duration:F1} s) at {motion.FrameRate:F0} Hz");
+                }
+
+                // 2. Pictures: the mocap and the prediction overlaid, from the front and the side.
+                var tracks = RenderCommand.LoadTracks(new[] { clip, predictedPath }, new[] { "mocap (ground truth)", "prediction" });
+                var renderer = new StickFigureRenderer(tracks);
+                var png = Path.Combine(outDir, "side-by-side.png");
+                var gif = Path.Combine(outDir, "side-by-side.gif");
+                renderer.RenderStrip(renderer.EvenFrames(6), png);
+                renderer.RenderAnimation(4, gif);
+
+                // 3. The evaluation figures on the clip, beside the rest-pose baseline.
+                using var evaluated = new ModelEstimator("model", modelPath);
+                using var rest = new RestPoseBaseline(evaluated.Predictor.Metadata.ReferenceSkeleton, evaluated.Predictor.Metadata.ReferenceBodySize);
+                var results = new EvaluationRunner(evaluated.Predictor.FrameRate).Run(new[] { samples }, new IPoseEstimator[] { evaluated, rest });
+                EvaluationReport.WriteAll(results, outDir, $"Demo: {Path.GetFileName(clip)}");
+                EvalCommand.Print(results);
+
+                AnsiConsole.MarkupLine("wrote:");
+                foreach (var f in new[] { predictedPath, png, gif, Path.Combine(outDir, "eval.md"), Path.Combine(outDir, "eval.json"), Path.Combine(outDir, "eval-joints.png") })
+                    AnsiConsole.MarkupLineInterpolated($"  {f}");
+                return 0;
+            });
+            return command;
+        }
+    }
+}

@@ -1,0 +1,103 @@
+using System;
+using System.Collections.Generic;
+using System.CommandLine;
+using System.IO;
+using System.Linq;
+using Spectre.Console;
+using TemporalIK.Cli.Evaluation;
+using TemporalIK.Inference;
+
+namespace TemporalIK.Cli.Commands
+{
+    /// <summary><c>temporalik eval MODEL DATA...</c>: the model and baselines against mocap, through ONNX Runtime.</summary>
+    public static class EvalCommand
+    {
+        public static Command Create()
+        {
+            var model = new Argument<FileInfo>("model") { Description = "The .onnx model to evaluate." };
+            var data = new Argument<DirectoryInfo[]>("data") { Description = "Folders of BVH files whose joints map to the canonical skeleton.", Arity = ArgumentArity.OneOrMore };
+            var compare = new Option<string[]>("--compare") { Description = "Other models in the same run, as NAME=PATH (e.g. paper=runs/paper/model.onnx).", AllowMultipleArgumentsPerToken = true };
+            var meanPose = new Option<DirectoryInfo>("--mean-pose") { Description = "A data set folder (its y.npy) whose mean output is the mean-pose baseline." };
+            var noBaselines = new Option<bool>("--no-baselines") { Description = "Skip the rest-pose and mean-pose baselines." };
+            var output = new Option<DirectoryInfo>("--out", "-o") { Description = "Folder for eval.md, eval.json and eval-joints.png." };
+            var json = new Option<bool>("--json") { Description = "Print the results as JSON instead of tables." };
+            var command = new Command("eval", "Evaluate a model (and baselines) on folders of mocap, stepping tick by tick as at run time.")
+            {
+                model, data, compare, meanPose, noBaselines, output, json,
+            };
+            command.SetAction(parse =>
+            {
+                var estimators = new List<IPoseEstimator>();
+                try
+                {
+                    var main = new ModelEstimator("model", parse.GetValue(model).FullName);
+                    estimators.Add(main);
+                    foreach (var spec in parse.GetValue(compare) ?? Array.Empty<string>())
+                    {
+                        int eq = spec.IndexOf('=');
+                        if (eq <= 0) throw new ArgumentException($"--compare expects NAME=PATH, got '{spec}'");
+                        estimators.Add(new ModelEstimator(spec.Substring(0, eq), spec.Substring(eq + 1)));
+                    }
+                    var metadata = main.Predictor.Metadata;
+                    if (!parse.GetValue(noBaselines))
+                    {
+                        estimators.Add(new RestPoseBaseline(metadata.ReferenceSkeleton, metadata.ReferenceBodySize));
+                        var meanDir = parse.GetValue(meanPose);
+                        if (meanDir != null)
+                            estimators.Add(new MeanPoseBaseline(metadata.CreateFeatureSet(), NpyColumnMean.Read(Path.Combine(meanDir.FullName, "y.npy")),
+                                metadata.ReferenceSkeleton, metadata.ReferenceBodySize));
+                    }
+                    var folders = parse.GetValue(data).Select(d => d.FullName).ToList();
+                    var results = Run(metadata.FrameRate, folders, estimators, parse.GetValue(json));
+                    var title = $"Evaluation of {parse.GetValue(model).Name}";
+                    var outDir = parse.GetValue(output);
+                    if (outDir != null)
+                    {
+                        EvaluationReport.WriteAll(results, outDir.FullName, title);
+                        if (!parse.GetValue(json)) AnsiConsole.MarkupLineInterpolated($"[grey]wrote {Path.Combine(outDir.FullName, "eval.md")}, eval.json, eval-joints.png[/]");
+                    }
+                    if (parse.GetValue(json)) Console.WriteLine(EvaluationReport.Json(results).ToJsonString(new System.Text.Json.JsonSerializerOptions { WriteIndented = true }));
+                    else Print(results);
+                    return 0;
+                }
+                finally
+                {
+                    foreach (var e in estimators) e.Dispose();
+                }
+            });
+            return command;
+        }
+
+        public static EvaluationResults Run(double frameRate, IReadOnlyList<string> folders, IReadOnlyList<IPoseEstimator> estimators, bool quiet)
+        {
+            var runner = new EvaluationRunner(frameRate);
+            if (quiet || Console.IsOutputRedirected) return runner.Run(folders, estimators);
+            EvaluationResults results = null;
+            AnsiConsole.Progress().Columns(new TaskDescriptionColumn(), new ProgressBarColumn(), new PercentageColumn(), new RemainingTimeColumn())
+                .Start(ctx =>
+                {
+                    var task = ctx.AddTask("evaluating");
+                    runner.Progress = (done, all, name) => { task.MaxValue = all; task.Value = done; task.Description = name; };
+                    results = runner.Run(folders, estimators);
+                });
+            return results;
+        }
+
+        public static void Print(EvaluationResults results)
+        {
+            foreach (var g in results.Folders.Append(results.Overall))
+            {
+                var table = new Table().Title($"{g.Name} ({g.Accumulators[0].FrameCount} frames)")
+                    .AddColumns("estimator", "joints cm", "lower cm", "hips cm", "head/left/right dev. cm", "rot. Euler°", "rot. geodesic°", "jitter (truth) m/s³");
+                for (int e = 0; e < results.Estimators.Count; e++)
+                {
+                    var s = g.Accumulators[e].Summarize();
+                    table.AddRow(results.Estimators[e], $"{s.MeanJointPositionErrorCm:F2}", $"{s.LowerBodyPositionErrorCm:F2}", $"{s.HipPositionErrorCm:F2}",
+                        $"{s.DeviceDistanceCm[0]:F2} / {s.DeviceDistanceCm[1]:F2} / {s.DeviceDistanceCm[2]:F2}", $"{s.MeanEulerErrorDeg:F2}",
+                        $"{s.MeanGeodesicErrorDeg:F2}", $"{s.JitterPredicted:F1} ({s.JitterTruth:F1})");
+                }
+                AnsiConsole.Write(table);
+            }
+        }
+    }
+}

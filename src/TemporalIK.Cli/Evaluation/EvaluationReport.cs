@@ -1,0 +1,153 @@
+using System.Collections.Generic;
+using System.Globalization;
+using System.IO;
+using System.Linq;
+using System.Text;
+using System.Text.Json;
+using System.Text.Json.Nodes;
+using TemporalIK.Core.Evaluation;
+using TemporalIK.Core.Kinematics;
+
+namespace TemporalIK.Cli.Evaluation
+{
+    /// <summary>Writes evaluation results as Markdown tables, JSON and a PNG chart of per-joint errors.</summary>
+    public static class EvaluationReport
+    {
+        static string F(double v, int digits = 2) => v.ToString("F" + digits, CultureInfo.InvariantCulture);
+
+        public static string Markdown(EvaluationResults results, string title)
+        {
+            var sb = new StringBuilder();
+            sb.AppendLine($"# {title}").AppendLine();
+            sb.AppendLine($"Stepped tick by tick at {F(results.FrameRate, 0)} Hz with carried state, from a fresh state per motion; " +
+                          "inputs synthesised from the mocap by FK. Positions in cm, rotations in degrees (local; Euler = the report's Table 4.2 " +
+                          "mean absolute channel difference, Unity's order; geodesic = angle between rotations), jitter = mean jerk in m/s³.").AppendLine();
+            foreach (var g in results.Folders.Append(results.Overall))
+            {
+                sb.AppendLine($"## {g.Name} ({g.Accumulators[0].FrameCount} frames)").AppendLine();
+                sb.AppendLine("| estimator | joints | lower body | hips | head dev. | left dev. | right dev. | rot. Euler | rot. geodesic | jitter (truth) |");
+                sb.AppendLine("|---|---|---|---|---|---|---|---|---|---|");
+                for (int e = 0; e < results.Estimators.Count; e++)
+                {
+                    var s = g.Accumulators[e].Summarize();
+                    sb.AppendLine($"| {results.Estimators[e]} | {F(s.MeanJointPositionErrorCm)} | {F(s.LowerBodyPositionErrorCm)} | {F(s.HipPositionErrorCm)} | " +
+                                  $"{F(s.DeviceDistanceCm[0])} | {F(s.DeviceDistanceCm[1])} | {F(s.DeviceDistanceCm[2])} | {F(s.MeanEulerErrorDeg)} | " +
+                                  $"{F(s.MeanGeodesicErrorDeg)} | {F(s.JitterPredicted, 1)} ({F(s.JitterTruth, 1)}) |");
+                }
+                sb.AppendLine();
+            }
+            sb.AppendLine($"## Per motion: {results.Estimators[0]}").AppendLine();
+            sb.AppendLine("| folder | motion | frames | body size m | joints cm | lower body cm | hips cm | devices cm | jitter (truth) |");
+            sb.AppendLine("|---|---|---|---|---|---|---|---|---|");
+            foreach (var m in results.Motions)
+            {
+                var s = m.Accumulators[0].Summarize();
+                sb.AppendLine($"| {m.FolderName} | {m.Name} | {m.Frames} | {F(m.BodySize)} | {F(s.MeanJointPositionErrorCm)} | {F(s.LowerBodyPositionErrorCm)} | " +
+                              $"{F(s.HipPositionErrorCm)} | {F(s.MeanDeviceDistanceCm)} | {F(s.JitterPredicted, 1)} ({F(s.JitterTruth, 1)}) |");
+            }
+            sb.AppendLine().AppendLine("## Per joint (position cm / geodesic deg), all folders").AppendLine();
+            sb.Append("| joint |");
+            foreach (var e in results.Estimators) sb.Append($" {e} |");
+            sb.AppendLine().Append("|---|");
+            foreach (var _ in results.Estimators) sb.Append("---|");
+            sb.AppendLine();
+            var summaries = results.Overall.Accumulators.Select(a => a.Summarize()).ToList();
+            for (int j = 0; j < CanonicalSkeleton.JointCount; j++)
+            {
+                sb.Append($"| {CanonicalSkeleton.JointNames[j]} |");
+                foreach (var s in summaries) sb.Append($" {F(s.JointPositionErrorCm[j], 1)} / {F(s.JointGeodesicErrorDeg[j], 1)} |");
+                sb.AppendLine();
+            }
+            return sb.ToString();
+        }
+
+        public static JsonObject Json(EvaluationResults results)
+        {
+            var root = new JsonObject { ["frameRate"] = results.FrameRate, ["estimators"] = new JsonArray(results.Estimators.Select(e => (JsonNode)e).ToArray()) };
+            var folders = new JsonObject();
+            foreach (var g in results.Folders.Append(results.Overall)) folders[g.Name] = Estimators(results, g.Accumulators);
+            root["folders"] = folders;
+            var motions = new JsonArray();
+            foreach (var m in results.Motions)
+                motions.Add(new JsonObject
+                {
+                    ["folder"] = m.FolderName, ["motion"] = m.Name, ["frames"] = m.Frames, ["bodySize"] = m.BodySize,
+                    ["estimators"] = Estimators(results, m.Accumulators),
+                });
+            root["motions"] = motions;
+            return root;
+        }
+
+        static JsonObject Estimators(EvaluationResults results, PoseErrorAccumulator[] accumulators)
+        {
+            var o = new JsonObject();
+            for (int e = 0; e < accumulators.Length; e++) o[results.Estimators[e]] = Summary(accumulators[e].Summarize());
+            return o;
+        }
+
+        public static JsonObject Summary(EvaluationSummary s)
+        {
+            JsonObject PerJoint(double[] v)
+            {
+                var o = new JsonObject();
+                for (int j = 0; j < v.Length; j++) o[CanonicalSkeleton.JointNames[j]] = System.Math.Round(v[j], 3);
+                return o;
+            }
+            return new JsonObject
+            {
+                ["frames"] = s.FrameCount,
+                ["meanJointPositionErrorCm"] = s.MeanJointPositionErrorCm,
+                ["lowerBodyPositionErrorCm"] = s.LowerBodyPositionErrorCm,
+                ["hipPositionErrorCm"] = s.HipPositionErrorCm,
+                ["deviceDistanceCm"] = new JsonObject { ["head"] = s.DeviceDistanceCm[0], ["leftHand"] = s.DeviceDistanceCm[1], ["rightHand"] = s.DeviceDistanceCm[2] },
+                ["meanEulerErrorDeg"] = s.MeanEulerErrorDeg,
+                ["meanGeodesicErrorDeg"] = s.MeanGeodesicErrorDeg,
+                ["jitter"] = s.JitterPredicted,
+                ["jitterTruth"] = s.JitterTruth,
+                ["jointPositionErrorCm"] = PerJoint(s.JointPositionErrorCm),
+                ["jointGeodesicErrorDeg"] = PerJoint(s.JointGeodesicErrorDeg),
+                ["jointEulerErrorDeg"] = PerJoint(s.JointEulerErrorDeg),
+            };
+        }
+
+        /// <summary>Grouped bars: mean position error per canonical joint, one colour per estimator.</summary>
+        public static void JointChart(EvaluationResults results, string path, string title)
+        {
+            var plot = new ScottPlot.Plot();
+            var palette = new ScottPlot.Palettes.Category10();
+            int n = results.Estimators.Count;
+            var summaries = results.Overall.Accumulators.Select(a => a.Summarize()).ToList();
+            var bars = new List<ScottPlot.Bar>();
+            for (int e = 0; e < n; e++)
+                for (int j = 0; j < CanonicalSkeleton.JointCount; j++)
+                    bars.Add(new ScottPlot.Bar
+                    {
+                        Position = j * (n + 1) + e,
+                        Value = summaries[e].JointPositionErrorCm[j],
+                        FillColor = palette.GetColor(e),
+                        LineWidth = 0,
+                    });
+            plot.Add.Bars(bars);
+            var ticks = new ScottPlot.TickGenerators.NumericManual();
+            for (int j = 0; j < CanonicalSkeleton.JointCount; j++) ticks.AddMajor(j * (n + 1) + (n - 1) / 2.0, CanonicalSkeleton.JointNames[j]);
+            plot.Axes.Bottom.TickGenerator = ticks;
+            plot.Axes.Bottom.TickLabelStyle.Rotation = 50;
+            plot.Axes.Bottom.TickLabelStyle.Alignment = ScottPlot.Alignment.MiddleLeft;
+            plot.Axes.Bottom.MinimumSize = 110;
+            plot.Axes.Margins(bottom: 0);
+            plot.YLabel("mean position error (cm)");
+            plot.Title(title);
+            for (int e = 0; e < n; e++) plot.Legend.ManualItems.Add(new ScottPlot.LegendItem { LabelText = results.Estimators[e], FillColor = palette.GetColor(e) });
+            plot.ShowLegend(ScottPlot.Alignment.UpperLeft);
+            plot.SavePng(path, 1200, 520);
+        }
+
+        public static void WriteAll(EvaluationResults results, string directory, string title)
+        {
+            Directory.CreateDirectory(directory);
+            File.WriteAllText(Path.Combine(directory, "eval.md"), Markdown(results, title));
+            File.WriteAllText(Path.Combine(directory, "eval.json"), Json(results).ToJsonString(new JsonSerializerOptions { WriteIndented = true }));
+            JointChart(results, Path.Combine(directory, "eval-joints.png"), title);
+        }
+    }
+}

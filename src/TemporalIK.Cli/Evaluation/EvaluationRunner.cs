@@ -1,0 +1,83 @@
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.Linq;
+using TemporalIK.Core.Evaluation;
+using TemporalIK.Core.Features;
+using TemporalIK.Core.Kinematics;
+using TemporalIK.Core.Retargeting;
+using TemporalIK.Core.Tracking;
+
+namespace TemporalIK.Cli.Evaluation
+{
+    /// <summary>
+    /// Evaluates estimators on folders of BVH files: each file is retargeted to the canonical skeleton,
+    /// resampled to the model rate, turned into tracker input by FK (as the data set builder does), and fed
+    /// tick by tick to every estimator from a fresh state; their poses are scored against the mocap.
+    /// </summary>
+    public sealed class EvaluationRunner
+    {
+        readonly double m_FrameRate;
+        readonly TrackerSynthesizer m_Synthesizer;
+
+        public EvaluationRunner(double frameRate, DeviceOffsets offsets = null)
+        {
+            m_FrameRate = frameRate;
+            m_Synthesizer = new TrackerSynthesizer(offsets);
+        }
+
+        /// <summary>Called after each file with (files done, files in all, file name).</summary>
+        public Action<int, int, string> Progress { get; set; }
+
+        public EvaluationResults Run(IReadOnlyList<string> folders, IReadOnlyList<IPoseEstimator> estimators)
+        {
+            var results = new EvaluationResults(estimators.Select(e => e.Name).ToList(), m_FrameRate);
+            var files = new List<(string folder, string file)>();
+            foreach (var folder in folders)
+            {
+                if (!Directory.Exists(folder)) throw new DirectoryNotFoundException($"evaluation folder '{folder}' does not exist");
+                var bvhs = Directory.GetFiles(folder, "*.bvh").OrderBy(f => f, StringComparer.Ordinal).ToList();
+                if (bvhs.Count == 0) throw new FileNotFoundException($"evaluation folder '{folder}' holds no .bvh file");
+                files.AddRange(bvhs.Select(f => (folder, f)));
+            }
+            for (int i = 0; i < files.Count; i++)
+            {
+                var (folder, file) = files[i];
+                var truth = MotionResampler.Resample(CanonicalMotionLoader.Load(file), m_FrameRate);
+                EvaluateMotion(results, FolderName(folder), Path.GetFileName(file), truth, estimators);
+                Progress?.Invoke(i + 1, files.Count, Path.GetFileName(file));
+            }
+            return results;
+        }
+
+        void EvaluateMotion(EvaluationResults results, string folder, string motionName, SkeletalMotion truth, IReadOnlyList<IPoseEstimator> estimators)
+        {
+            float bodySize = BodySize.FromRestPose(truth.Skeleton);
+            var recording = m_Synthesizer.Synthesize(truth);
+            var truthPose = new CanonicalPose(truth.Skeleton);
+            var motion = results.AddMotion(folder, motionName, truth.FrameCount, bodySize);
+            for (int e = 0; e < estimators.Count; e++)
+            {
+                var estimator = estimators[e];
+                estimator.BodySize = bodySize;
+                estimator.Reset();
+                var perMotion = motion.Accumulators[e];
+                var perFolder = results.Folder(folder).Accumulators[e];
+                var overall = results.Overall.Accumulators[e];
+                for (int f = 0; f < truth.FrameCount; f++)
+                {
+                    estimator.Step(recording.Frames[f]);
+                    truthPose.SetFromMotion(truth, f);
+                    var p = estimator.Pose;
+                    perMotion.Add(p.GlobalPositions, p.LocalRotations, truthPose.GlobalPositions, truthPose.LocalRotations);
+                    perFolder.Add(p.GlobalPositions, p.LocalRotations, truthPose.GlobalPositions, truthPose.LocalRotations);
+                    overall.Add(p.GlobalPositions, p.LocalRotations, truthPose.GlobalPositions, truthPose.LocalRotations);
+                }
+                perFolder.EndMotion();
+                overall.EndMotion();
+            }
+        }
+
+        static string FolderName(string folder) => Path.GetFileName(Path.TrimEndingDirectorySeparator(Path.GetFullPath(folder)));
+    }
+}
