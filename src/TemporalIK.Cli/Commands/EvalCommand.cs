@@ -21,9 +21,14 @@ namespace TemporalIK.Cli.Commands
             var noBaselines = new Option<bool>("--no-baselines") { Description = "Skip the rest-pose and mean-pose baselines." };
             var output = new Option<DirectoryInfo>("--out", "-o") { Description = "Folder for eval.md, eval.json and eval-joints.png." };
             var json = new Option<bool>("--json") { Description = "Print the results as JSON instead of tables." };
+            var skeleton = new Option<EvaluationSkeleton>("--skeleton")
+            {
+                Description = "Score poses on the performer's own skeleton (default) or on each estimator's skeleton (the model's reference scaled to the body size).",
+                DefaultValueFactory = _ => EvaluationSkeleton.Performer,
+            };
             var command = new Command("eval", "Evaluate a model (and baselines) on folders of mocap, stepping tick by tick as at run time.")
             {
-                model, data, compare, meanPose, noBaselines, output, json,
+                model, data, compare, meanPose, noBaselines, output, json, skeleton,
             };
             command.SetAction(parse =>
             {
@@ -48,8 +53,8 @@ namespace TemporalIK.Cli.Commands
                                 metadata.ReferenceSkeleton, metadata.ReferenceBodySize));
                     }
                     var folders = parse.GetValue(data).Select(d => d.FullName).ToList();
-                    var results = Run(metadata.FrameRate, folders, estimators, parse.GetValue(json));
-                    var title = $"Evaluation of {parse.GetValue(model).Name}";
+                    var results = Run(metadata.FrameRate, folders, estimators, parse.GetValue(json), parse.GetValue(skeleton));
+                    var title = $"Evaluation of {parse.GetValue(model).Name} (scored on the {(parse.GetValue(skeleton) == EvaluationSkeleton.Performer ? "performer's skeleton" : "estimators' skeletons")})";
                     var outDir = parse.GetValue(output);
                     if (outDir != null)
                     {
@@ -68,9 +73,10 @@ namespace TemporalIK.Cli.Commands
             return command;
         }
 
-        public static EvaluationResults Run(double frameRate, IReadOnlyList<string> folders, IReadOnlyList<IPoseEstimator> estimators, bool quiet)
+        public static EvaluationResults Run(double frameRate, IReadOnlyList<string> folders, IReadOnlyList<IPoseEstimator> estimators, bool quiet,
+            EvaluationSkeleton skeleton = EvaluationSkeleton.Performer)
         {
-            var runner = new EvaluationRunner(frameRate);
+            var runner = new EvaluationRunner(frameRate) { Skeleton = skeleton };
             if (quiet || Console.IsOutputRedirected) return runner.Run(folders, estimators);
             EvaluationResults results = null;
             AnsiConsole.Progress().Columns(new TaskDescriptionColumn(), new ProgressBarColumn(), new PercentageColumn(), new RemainingTimeColumn())

@@ -26,6 +26,14 @@ namespace TemporalIK.Cli.Evaluation
             m_Synthesizer = new TrackerSynthesizer(offsets);
         }
 
+        /// <summary>
+        /// Which skeleton the estimated root position and local rotations are scored on. <see cref="EvaluationSkeleton.Performer"/>
+        /// (default): the mocap performer's own canonical skeleton, as an avatar with the wearer's proportions would show them,
+        /// so the figures measure the pose, not the guess of bone lengths. <see cref="EvaluationSkeleton.Estimator"/>: each
+        /// estimator's own skeleton (the model's reference scaled to the body size, all a height calibration gives).
+        /// </summary>
+        public EvaluationSkeleton Skeleton { get; set; } = EvaluationSkeleton.Performer;
+
         /// <summary>Called after each file with (files done, files in all, file name).</summary>
         public Action<int, int, string> Progress { get; set; }
 
@@ -55,6 +63,7 @@ namespace TemporalIK.Cli.Evaluation
             float bodySize = BodySize.FromRestPose(truth.Skeleton);
             var recording = m_Synthesizer.Synthesize(truth);
             var truthPose = new CanonicalPose(truth.Skeleton);
+            var reposed = new CanonicalPose(truth.Skeleton);
             var motion = results.AddMotion(folder, motionName, truth.FrameCount, bodySize);
             for (int e = 0; e < estimators.Count; e++)
             {
@@ -69,6 +78,13 @@ namespace TemporalIK.Cli.Evaluation
                     estimator.Step(recording.Frames[f]);
                     truthPose.SetFromMotion(truth, f);
                     var p = estimator.Pose;
+                    if (Skeleton == EvaluationSkeleton.Performer)
+                    {
+                        reposed.RootPosition = p.RootPosition;
+                        p.LocalRotations.CopyTo(reposed.LocalRotations, 0);
+                        reposed.ComputeGlobals();
+                        p = reposed;
+                    }
                     perMotion.Add(p.GlobalPositions, p.LocalRotations, truthPose.GlobalPositions, truthPose.LocalRotations);
                     perFolder.Add(p.GlobalPositions, p.LocalRotations, truthPose.GlobalPositions, truthPose.LocalRotations);
                     overall.Add(p.GlobalPositions, p.LocalRotations, truthPose.GlobalPositions, truthPose.LocalRotations);

@@ -1,0 +1,12 @@
+namespace TemporalIK.Cli.Evaluation
+{
+    /// <summary>The skeleton on which estimated poses are scored; see <see cref="EvaluationRunner.Skeleton"/>.</summary>
+    public enum EvaluationSkeleton
+    {
+        /// <summary>The mocap performer's canonical skeleton (the pose is scored, not the bone lengths).</summary>
+        Performer,
+
+        /// <summary>The estimator's own skeleton: the model's reference scaled to the body size.</summary>
+        Estimator,
+    }
+}
