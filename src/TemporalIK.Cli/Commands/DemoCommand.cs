@@ -5,6 +5,8 @@ using System.Linq;
 using Spectre.Console;
 using TemporalIK.Cli.Evaluation;
 using TemporalIK.Cli.Rendering;
+using TemporalIK.Core.Features;
+using TemporalIK.Core.Retargeting;
 using TemporalIK.Core.Tracking;
 using TemporalIK.Inference;
 
@@ -35,11 +37,14 @@ namespace TemporalIK.Cli.Commands
                 // 1. Predict from the recording, exactly as `temporalik predict` does.
                 var recording = TrackerRecording.Read(recordingPath);
                 var predictedPath = Path.Combine(outDir, "predicted.bvh");
+                // A T-pose calibration would measure the wearer's standing head height; here the clip's rest pose gives it.
+                float bodySize = BodySize.FromRestPose(CanonicalMotionLoader.Load(clip).Skeleton);
                 using (var predictor = PosePredictor.Load(modelPath))
                 {
+                    predictor.BodySize = bodySize;
                     var motion = predictor.PredictRecording(recording);
                     PredictCommand.Write(motion, predictedPath);
-                    AnsiConsole.MarkupLineInterpolated($"predicted {motion.FrameCount} frames ({motion.Duration:F1} s) at {motion.FrameRate:F0} Hz");
+                    AnsiConsole.MarkupLineInterpolated($"predicted {motion.FrameCount} frames ({motion.Duration:F1} s) at {motion.FrameRate:F0} Hz for a body size (standing head height) of {bodySize:F2} m");
                 }
 
                 // 2. Pictures: the mocap and the prediction overlaid, from the front and the side.
