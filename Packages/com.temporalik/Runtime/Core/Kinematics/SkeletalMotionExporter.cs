@@ -92,7 +92,7 @@ namespace TemporalIK.Core.Kinematics
                     var q = settings.MirrorX ? CoordinateConversion.MirrorX(rotations[j]) : rotations[j];
                     var angles = ContinuousAngles(q, order, f == 0 ? (Vector3?)null : previous[j]);
                     previous[j] = angles;
-                    for (int k = 0; k < 3; k++) values[at++] = Component(angles, order.Axis(k));
+                    for (int k = 0; k < 3; k++) values[at++] = Component(angles, order.Axis(k)) + 0f;
                 }
             }
             return new BvhDocument(settings.SourceName, joints, channelCount, motion.FrameCount, 1.0 / motion.FrameRate, values);
@@ -161,7 +161,8 @@ namespace TemporalIK.Core.Kinematics
             return Vector3.DistanceSquared(a, b) <= tolerance * tolerance;
         }
 
-        static Vector3 ToFile(Vector3 p, BvhExportSettings settings) => (settings.MirrorX ? CoordinateConversion.MirrorX(p) : p) / settings.UnitScale;
+        // Adding zero turns -0 into 0, which a writer would otherwise print as "-0".
+        static Vector3 ToFile(Vector3 p, BvhExportSettings settings) => (settings.MirrorX ? CoordinateConversion.MirrorX(p) : p) / settings.UnitScale + Vector3.Zero;
 
         static float Component(Vector3 v, int axis) => axis == 0 ? v.X : axis == 1 ? v.Y : v.Z;
 

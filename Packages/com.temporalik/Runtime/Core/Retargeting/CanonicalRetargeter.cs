@@ -1,5 +1,6 @@
 using System;
 using System.Collections.Generic;
+using System.Linq;
 using System.Numerics;
 using TemporalIK.Core.Kinematics;
 
@@ -11,9 +12,10 @@ namespace TemporalIK.Core.Retargeting
     /// joints (CMU's LowerBack, Neck1 and hip joints, ACCAD's ToSpine, Daz's buttocks) cost as little as they can.
     /// </summary>
     /// <remarks>
-    /// <para>Source rest pose: the zero-channel pose (OFFSETs), except that folded joints (source joints that are not
-    /// mapped) rest at their mean rotation over the motion, since the canonical skeleton holds them fixed; that is exact
-    /// when they never move (ACCAD's ToSpine carries a constant pre-rotation in some files).</para>
+    /// <para>Source rest pose: the zero-channel pose (OFFSETs), or the rig's reference pose where its zero-channel pose is
+    /// not a neutral one (<see cref="RigProfile.ReferenceRotations"/>: ACCAD's Male2 takes); folded joints (source joints
+    /// that are not mapped) rest at their mean rotation over the motion, since the canonical skeleton holds them fixed,
+    /// which is exact when they never move (ACCAD's ToSpine carries a constant pre-rotation).</para>
     /// <para>Canonical rest pose: a T-pose facing +Z, whatever the source's rest convention. Every canonical bone keeps
     /// its length from the source rest pose and is swung, the smallest way, to a standard direction: the spine, neck and
     /// head up (+Y); collar bones, arms and forearms out to the side (left -X, right +X); thighs and shins down (-Y); toes
@@ -95,6 +97,7 @@ namespace TemporalIK.Core.Retargeting
             const int n = CanonicalSkeleton.JointCount;
             readonly Skeleton m_Source;
             readonly int[] m_Map;
+            readonly int[] m_Needed;
             readonly Vector3[] m_Offsets = new Vector3[n];
             readonly Quaternion[] m_InverseRest = new Quaternion[n];
             readonly int[][] m_Children = new int[n][];
@@ -112,6 +115,10 @@ namespace TemporalIK.Core.Retargeting
                 int count = source.JointCount;
                 m_SourcePositions = new Vector3[count];
                 m_SourceRotations = new Quaternion[count];
+                var needed = new bool[count];
+                foreach (int j in m_Map)
+                    for (int a = j; a >= 0 && !needed[a]; a = source.Parents[a]) needed[a] = true;
+                m_Needed = Enumerable.Range(0, count).Where(j => needed[j]).ToArray();
 
                 // Source rest pose: zero channels, folded joints at their mean rotation.
                 var mapped = new bool[count];
@@ -121,7 +128,7 @@ namespace TemporalIK.Core.Retargeting
                 for (int j = 0; j < count; j++)
                 {
                     restPositions[j] = source.RestOffsets[j];
-                    restRotations[j] = mapped[j] ? Quaternion.Identity : MeanRotation(motion, j);
+                    restRotations[j] = mapped[j] ? rig.RuntimeReferenceRotation(source.JointNames[j]) : MeanRotation(motion, j);
                 }
                 var restGlobalPositions = new Vector3[count];
                 var restGlobalRotations = new Quaternion[count];
@@ -154,6 +161,8 @@ namespace TemporalIK.Core.Retargeting
                     lowest = Math.Min(lowest, canonicalRest[c].Y);
                 }
                 m_Offsets[0] = new Vector3(0, -lowest, 0);
+                // Components that the swings leave at rounding noise are zero in the T-pose.
+                for (int c = 1; c < n; c++) m_Offsets[c] = Tidy(m_Offsets[c]);
 
                 for (int c = 0; c < n; c++)
                 {
@@ -227,6 +236,13 @@ namespace TemporalIK.Core.Retargeting
                 return Swing(inherited, restBone, new Vector3(0, b.Y, horizontal));
             }
 
+            static Vector3 Tidy(Vector3 v)
+            {
+                if (v.Length() < MinBoneLength) return Vector3.Zero;
+                float tiny = 1e-6f * v.Length();
+                return new Vector3(Math.Abs(v.X) <= tiny ? 0 : v.X, Math.Abs(v.Y) <= tiny ? 0 : v.Y, Math.Abs(v.Z) <= tiny ? 0 : v.Z);
+            }
+
             static Quaternion MeanRotation(SkeletalMotion motion, int joint)
             {
                 if (motion.FrameCount == 0) return Quaternion.Identity;
@@ -244,7 +260,22 @@ namespace TemporalIK.Core.Retargeting
             public void RetargetFrame(ReadOnlySpan<Vector3> localPositions, ReadOnlySpan<Quaternion> localRotations,
                 Span<Vector3> outPositions, Span<Quaternion> outRotations)
             {
-                ForwardKinematics.Compute(m_Source, localPositions, localRotations, m_SourcePositions, m_SourceRotations);
+                // Source FK, only over the mapped joints and those above them (not fingers, eyes or End Sites that map nothing).
+                var parents = m_Source.Parents;
+                foreach (int j in m_Needed)
+                {
+                    int p = parents[j];
+                    if (p < 0)
+                    {
+                        m_SourcePositions[j] = localPositions[j];
+                        m_SourceRotations[j] = localRotations[j];
+                    }
+                    else
+                    {
+                        m_SourcePositions[j] = m_SourcePositions[p] + Vector3.Transform(localPositions[j], m_SourceRotations[p]);
+                        m_SourceRotations[j] = m_SourceRotations[p] * localRotations[j];
+                    }
+                }
                 Span<Vector3> from = stackalloc Vector3[4];
                 Span<Vector3> to = stackalloc Vector3[4];
                 for (int c = 0; c < n; c++)

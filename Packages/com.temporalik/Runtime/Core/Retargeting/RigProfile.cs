@@ -2,6 +2,7 @@ using System;
 using System.Collections.Generic;
 using System.Text;
 using TemporalIK.Core.Bvh;
+using System.Numerics;
 using TemporalIK.Core.Kinematics;
 
 namespace TemporalIK.Core.Retargeting
@@ -20,8 +21,13 @@ namespace TemporalIK.Core.Retargeting
         /// <param name="unitScale">Metres per file unit.</param>
         /// <param name="mirrorX">The files are right-handed: mirror X into runtime space.</param>
         /// <param name="dropFirstFrame">The files' frame 0 is synthetic (a converter's T-pose or rest pose), not motion.</param>
+        /// <param name="referenceRotations">File-space local rotations of mapped joints in a neutral reference pose (standing, or a
+        /// T-pose), for rigs whose zero-channel pose is not one: their joint axes then say nothing about how a bone is twisted.
+        /// Null: the zero-channel pose is the reference.</param>
+        /// <param name="accepts">A further test of a document whose joint names match (e.g. of its OFFSETs), or null.</param>
         public RigProfile(string name, string description, IReadOnlyList<string> sourceJoints, IReadOnlyList<string> signature,
-            float unitScale, bool mirrorX, bool dropFirstFrame)
+            float unitScale, bool mirrorX, bool dropFirstFrame,
+            IReadOnlyDictionary<string, Quaternion> referenceRotations = null, Func<BvhDocument, bool> accepts = null)
         {
             if (string.IsNullOrEmpty(name)) throw new ArgumentException("a rig needs a name", nameof(name));
             if (sourceJoints == null || sourceJoints.Count != CanonicalSkeleton.JointCount)
@@ -38,7 +44,11 @@ namespace TemporalIK.Core.Retargeting
             UnitScale = unitScale;
             MirrorX = mirrorX;
             DropFirstFrame = dropFirstFrame;
+            ReferenceRotations = referenceRotations ?? new Dictionary<string, Quaternion>();
+            m_Accepts = accepts;
         }
+
+        readonly Func<BvhDocument, bool> m_Accepts;
 
         public string Name { get; }
 
@@ -57,6 +67,16 @@ namespace TemporalIK.Core.Retargeting
 
         public bool DropFirstFrame { get; }
 
+        /// <summary>File-space local rotations of the reference pose by joint name (absent: zero rotation). See the constructor.</summary>
+        public IReadOnlyDictionary<string, Quaternion> ReferenceRotations { get; }
+
+        /// <summary>The reference pose's local rotation of a source joint in runtime space (identity when the rig has none).</summary>
+        public Quaternion RuntimeReferenceRotation(string jointName)
+        {
+            if (!ReferenceRotations.TryGetValue(jointName, out var q)) return Quaternion.Identity;
+            return MirrorX ? CoordinateConversion.MirrorX(q) : q;
+        }
+
         /// <summary>Import settings for this rig's files: its handedness, units and first-frame rule.</summary>
         public BvhImportSettings CreateImportSettings() => new BvhImportSettings
         {
@@ -66,11 +86,7 @@ namespace TemporalIK.Core.Retargeting
         };
 
         /// <summary>True when the document has every signature joint and every mapped source joint.</summary>
-        public bool Matches(BvhDocument document)
-        {
-            var names = NamesOf(document);
-            return Matches(names.Contains);
-        }
+        public bool Matches(BvhDocument document) => Matches(NamesOf(document).Contains) && (m_Accepts == null || m_Accepts(document));
 
         bool Matches(Func<string, bool> has)
         {
@@ -112,8 +128,62 @@ namespace TemporalIK.Core.Retargeting
             new[] { "Hips" },
             0.01f, mirrorX: true, dropFirstFrame: false);
 
+        /// <summary>ACCAD's Male2 takes: the same names, but every joint's axes run along its bone (Spine1's OFFSET points
+        /// along X), so the zero-channel pose is contorted and says nothing about twist. The reference pose is instead the
+        /// neutral stance of frame 0 of <c>Male2_A1_Stand.bvh</c> (arms hanging, palms in), which the retargeter swings into
+        /// its T-pose like any other rest pose. Most takes have ToSpine (a constant pre-rotation); see <see cref="AccadMale2NoToSpine"/>.</summary>
+        public static RigProfile AccadMale2 { get; } = new RigProfile(
+            "accad-male2", "ACCAD Male2, MotionBuilder naming, joint axes along the bones",
+            CanonicalSkeleton.JointNames, new[] { "Hips", "ToSpine" },
+            0.01f, mirrorX: true, dropFirstFrame: false, Male2Stance(withToSpine: true), BonesAlongX);
+
+        /// <summary>The three Male2 takes without ToSpine, whose Spine carries ToSpine's pre-rotation itself.</summary>
+        public static RigProfile AccadMale2NoToSpine { get; } = new RigProfile(
+            "accad-male2-notospine", "ACCAD Male2 without ToSpine, MotionBuilder naming, joint axes along the bones",
+            CanonicalSkeleton.JointNames, new[] { "Hips" },
+            0.01f, mirrorX: true, dropFirstFrame: false, Male2Stance(withToSpine: false), d => d.Find("ToSpine") == null && BonesAlongX(d));
+
+        static bool BonesAlongX(BvhDocument document)
+        {
+            var spine1 = document.Find("Spine1");
+            return spine1 != null && Math.Abs(spine1.Offset.X) > Math.Abs(spine1.Offset.Y);
+        }
+
+        /// <summary>Frame 0 of ACCAD's Male2_A1_Stand.bvh, channels Z X Y, given here as (x, y, z) degrees.</summary>
+        static IReadOnlyDictionary<string, Quaternion> Male2Stance(bool withToSpine)
+        {
+            static Quaternion Zxy(float x, float y, float z) => EulerAngles.ToQuaternion(new Vector3(x, y, z), RotationOrder.ZXY);
+            var stance = new Dictionary<string, Quaternion>
+            {
+                ["Hips"] = Zxy(-69.4912f, -99.4257f, -9.21639f),
+                ["Spine"] = Zxy(69.5887f, 25.2871f, 64.9783f),
+                ["Spine1"] = Zxy(20.8703f, 1.40837f, 4.60351f),
+                ["Neck"] = Zxy(19.9774f, 178.863f, -158.867f),
+                ["Head"] = Zxy(59.618f, -171.956f, -163.551f),
+                ["LeftShoulder"] = Zxy(-14.4455f, -34.2495f, 0.0428786f),
+                ["LeftArm"] = Zxy(43.9291f, -97.2345f, -61.0485f),
+                ["LeftForeArm"] = Zxy(15.935f, -28.4064f, 8.05061f),
+                ["LeftHand"] = Zxy(0.00057553f, 0.35866f, 0.420957f),
+                ["RightShoulder"] = Zxy(6.42286f, 44.7707f, -1.94781f),
+                ["RightArm"] = Zxy(-32.5562f, 97.8383f, -63.8006f),
+                ["RightForeArm"] = Zxy(-12.3126f, 22.5228f, -0.0138207f),
+                ["RightHand"] = Zxy(0.000331038f, 0.0646652f, 0.58676f),
+                ["LeftUpLeg"] = Zxy(2.7833f, 99.4142f, -54.5197f),
+                ["LeftLeg"] = Zxy(19.2657f, -6.32176f, -1.21668f),
+                ["LeftFoot"] = Zxy(-5.93042f, -0.842831f, 3.72058f),
+                ["LeftToeBase"] = Zxy(-0.61891f, 0.346907f, 0.207147f),
+                ["RightUpLeg"] = Zxy(-0.189965f, 81.4537f, -55.5919f),
+                ["RightLeg"] = Zxy(13.6714f, 6.74024f, 1.38344f),
+                ["RightFoot"] = Zxy(-1.03764f, 0.970027f, -6.15803f),
+                ["RightToeBase"] = Zxy(-4.82373f, -7.85573f, 1.52296f),
+            };
+            // Without ToSpine, Spine's channels include its constant pre-rotation.
+            if (!withToSpine) stance["Spine"] = Zxy(0, 88.8779f, -70.1915f) * stance["Spine"];
+            return stance;
+        }
+
         /// <summary>The built-in rigs, in the order <see cref="Detect"/> tries them (most specific first).</summary>
-        public static IReadOnlyList<RigProfile> KnownRigs { get; } = new[] { CmuMotionBuilder, CmuDaz, Accad };
+        public static IReadOnlyList<RigProfile> KnownRigs { get; } = new[] { CmuMotionBuilder, CmuDaz, AccadMale2, AccadMale2NoToSpine, Accad };
 
         /// <summary>The first known rig the document's joint names match, or false.</summary>
         public static bool TryDetect(BvhDocument document, out RigProfile rig)
@@ -121,7 +191,7 @@ namespace TemporalIK.Core.Retargeting
             var names = NamesOf(document);
             foreach (var candidate in KnownRigs)
             {
-                if (candidate.Matches(names.Contains))
+                if (candidate.Matches(names.Contains) && (candidate.m_Accepts == null || candidate.m_Accepts(document)))
                 {
                     rig = candidate;
                     return true;

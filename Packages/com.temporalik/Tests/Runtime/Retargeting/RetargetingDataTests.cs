@@ -24,14 +24,14 @@ namespace TemporalIK.Tests.Retargeting
             public long Count;
             public string WorstAt;
 
-            public void Add(double d, string where)
+            public void Add(double d, string file, int frame)
             {
                 Sum += d;
                 Count++;
                 if (d > Max)
                 {
                     Max = d;
-                    WorstAt = where;
+                    WorstAt = $"{file} frame {frame}";
                 }
             }
 
@@ -50,6 +50,7 @@ namespace TemporalIK.Tests.Retargeting
             var filesPerRig = rigs.ToDictionary(r => r, _ => 0);
             long frames = 0;
             var clock = Stopwatch.StartNew();
+            var cpu = Process.GetCurrentProcess().TotalProcessorTime;
 
             foreach (var path in files)
             {
@@ -65,6 +66,8 @@ namespace TemporalIK.Tests.Retargeting
                 var positions = new Vector3[CanonicalSkeleton.JointCount];
                 var rotations = new Quaternion[CanonicalSkeleton.JointCount];
                 var name = Path.GetFileName(path);
+                var rigErrors = errors[rig.Name];
+                var allErrors = errors["all"];
                 for (int f = 0; f < source.FrameCount; f += k_FrameStep)
                 {
                     ForwardKinematics.Compute(source, f, sourcePositions, sourceRotations);
@@ -72,23 +75,26 @@ namespace TemporalIK.Tests.Retargeting
                     for (int c = 0; c < CanonicalSkeleton.JointCount; c++)
                     {
                         double d = Vector3.Distance(positions[c], sourcePositions[map[c]]);
-                        errors[rig.Name][c].Add(d, $"{name} frame {f}");
-                        errors["all"][c].Add(d, $"{name} frame {f}");
+                        rigErrors[c].Add(d, name, f);
+                        allErrors[c].Add(d, name, f);
                     }
                     frames++;
                 }
             }
             clock.Stop();
+            cpu = Process.GetCurrentProcess().TotalProcessorTime - cpu;
 
             var output = TestContext.Out;
             output.WriteLine($"Retargeting error, canonical joint vs the source's same-named joint, cm: {files.Length} files " +
-                $"({string.Join(", ", rigs.Select(r => $"{r} {filesPerRig[r]}"))}), {frames} frames (every {k_FrameStep}th), {clock.Elapsed.TotalSeconds:F1} s");
-            output.WriteLine($"{"joint",-14}" + string.Concat(rigs.Append("all").Select(r => $"{r + " mean",12}{r + " max",11}")) + "  worst at");
+                $"({string.Join(", ", rigs.Select(r => $"{r} {filesPerRig[r]}"))}), {frames} frames compared (every {k_FrameStep}th; every frame is retargeted), {clock.Elapsed.TotalSeconds:F1} s ({cpu.TotalSeconds:F1} s CPU)");
+            var columns = rigs.Append("all").ToArray();
+            int Width(string r) => Math.Max(10, r.Length + 6);
+            output.WriteLine($"{"joint",-14}" + string.Concat(columns.Select(r => (r + " mean").PadLeft(Width(r)) + (r + " max").PadLeft(Width(r)))) + "  worst at");
             for (int c = 0; c < CanonicalSkeleton.JointCount; c++)
             {
                 var line = $"{CanonicalSkeleton.JointNames[c],-14}";
-                foreach (var r in rigs.Append("all"))
-                    line += $"{errors[r][c].Mean * 100,12:F3}{errors[r][c].Max * 100,11:F3}";
+                foreach (var r in columns)
+                    line += (errors[r][c].Mean * 100).ToString("F3").PadLeft(Width(r)) + (errors[r][c].Max * 100).ToString("F3").PadLeft(Width(r));
                 output.WriteLine(line + "  " + errors["all"][c].WorstAt);
             }
 
@@ -97,6 +103,24 @@ namespace TemporalIK.Tests.Retargeting
                 Assert.That(errors["all"][c].Max, Is.LessThan(0.01), $"{CanonicalSkeleton.JointNames[c]} max error (m), at {errors["all"][c].WorstAt}");
             for (int c = 0; c < CanonicalSkeleton.JointCount; c++)
                 Assert.That(errors["all"][c].Mean, Is.LessThan(0.02), $"{CanonicalSkeleton.JointNames[c]} mean error (m)");
+        }
+
+        [Test]
+        public void RigsWithOtherJointAxesStandWithTheSameCanonicalRotations()
+        {
+            // Two ACCAD performers standing still at the start of a take. Female1's joint axes are the world's in a T-pose;
+            // Male2's run along the bones, which only the rig's reference stance makes comparable. The canonical local
+            // rotations of the same stance agree up to how two people stand (the arms hang differently).
+            var folder = TestData.RequireData("accad-train");
+            var female = CanonicalMotionLoader.Load(Path.Combine(folder, "Female1_A01_Stand.bvh"));
+            var male = CanonicalMotionLoader.Load(Path.Combine(folder, "Male2_A1_Stand.bvh"));
+
+            for (int c = 1; c < CanonicalSkeleton.JointCount; c++)
+            {
+                double angle = QuaternionMath.AngleBetween(female.FrameRotations(0)[c], male.FrameRotations(0)[c]);
+                bool arm = c == CanonicalSkeleton.LeftArm || c == CanonicalSkeleton.RightArm || c == CanonicalSkeleton.LeftForeArm || c == CanonicalSkeleton.RightForeArm;
+                Assert.That(angle, Is.LessThan(arm ? 40 : 20), CanonicalSkeleton.JointNames[c]);
+            }
         }
     }
 }

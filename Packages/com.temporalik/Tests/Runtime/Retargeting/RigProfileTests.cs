@@ -71,5 +71,15 @@ namespace TemporalIK.Tests.Retargeting
             var error = Assert.Throws<ArgumentException>(() => RigProfile.Detect(doc));
             Assert.That(error.Message, Does.Contain("rig.bvh").And.Contain("pelvis").And.Contain("cmu lacks Hips").And.Contain("daz lacks hip"));
         }
+
+        [TestCase("Female1_A01_Stand.bvh", "accad")]
+        [TestCase("Male2_A1_Stand.bvh", "accad-male2")]
+        [TestCase("Male2_B24_WalkToCrouch.bvh", "accad-male2-notospine")]
+        public void AccadTakesAreToldApartByTheirJointAxes(string file, string rig)
+        {
+            var path = System.IO.Path.Combine(TestData.RequireData("accad-train"), file);
+
+            Assert.That(RigProfile.Detect(BvhReader.Read(path)).Name, Is.EqualTo(rig));
+        }
     }
 }
