@@ -79,6 +79,8 @@ namespace TemporalIK.Core.Bvh
 
         public void Dispose()
         {
+            if (m_Starts != null) ArrayPool<int>.Shared.Return(m_Starts);
+            m_Starts = null;
             if (m_Buffer == null) return;
             ArrayPool<byte>.Shared.Return(m_Buffer);
             m_Buffer = null;
@@ -349,7 +351,7 @@ namespace TemporalIK.Core.Bvh
             int previousEnd = m_Pos;
             ulong carry = 0;
             int b = m_Pos;
-            var starts = m_Starts ?? (m_Starts = new int[k_StartsPerPass + 64]);
+            var starts = m_Starts ?? (m_Starts = ArrayPool<int>.Shared.Rent(k_StartsPerPass + 64));
             while (b <= limit)
             {
                 int found = FindStarts(buf, ref b, limit, ref carry, starts);

@@ -312,6 +312,38 @@ namespace TemporalIK.Tests.Bvh
         }
 
         [Test]
+        public void AControlCharacterDeepInALongMotion()
+        {
+            var motion = new StringBuilder();
+            for (int f = 0; f < 20001; f++) motion.Append(f == 10000 ? "1.5 -2.25\v3\n" : "1.5 -2.25 3\n");
+            var ex = Fails(BvhReaderTests.Motion(20001, 3, motion.ToString()));
+            At(ex, 20 + 10000, 10);
+            Assert.That(ex.Found, Is.EqualTo("control character 0x0B"));
+        }
+
+        [Test]
+        public void ALongMotionCutShort()
+        {
+            var motion = new StringBuilder();
+            for (int f = 0; f < 20000; f++) motion.Append("1.5 -2.25 3\n");
+            var ex = Fails(BvhReaderTests.Motion(20001, 3, motion.ToString().TrimEnd('\n')));
+            At(ex, 20 + 20000, 1);
+            Assert.That(ex.Found, Is.EqualTo("end of file"));
+            Assert.That(ex.Expected, Does.Contain("frame 20000 of 20001, channel 0 of 3: J0 Xrotation"));
+        }
+
+        [Test]
+        public void ALongMotionWithAFrameTooMany()
+        {
+            var motion = new StringBuilder();
+            for (int f = 0; f < 20000; f++) motion.Append("1.5 -2.25 3\n");
+            var ex = Fails(BvhReaderTests.Motion(19999, 3, motion.ToString()));
+            At(ex, 19 + 20000, 1);
+            Assert.That(ex.Found, Is.EqualTo("'1.5'"));
+            Assert.That(ex.Expected, Does.Contain("end of file after 19999 frames of 3 channels"));
+        }
+
+        [Test]
         public void ANameInTheMessageIsTheSourceGiven()
         {
             var ex = Assert.Throws<BvhException>(() => BvhReader.Read(new MemoryStream(Encoding.ASCII.GetBytes("HIERARCHY\nROOT")), "/data/take 7.bvh"));
