@@ -1,14 +1,418 @@
+using System;
+using System.Collections.Generic;
 using System.CommandLine;
+using System.Globalization;
+using System.IO;
+using System.Linq;
+using System.Numerics;
+using System.Text;
+using System.Text.Json;
+using Spectre.Console;
+using TemporalIK.Core.Bvh;
+using TemporalIK.Core.Kinematics;
+using TemporalIK.Core.Retargeting;
 
 namespace TemporalIK.Cli.Commands
 {
     /// <summary><c>temporalik bvh ...</c>: inspect, convert and export positions of BVH files.</summary>
     public static class BvhCommands
     {
+        static readonly CultureInfo s_Invariant = CultureInfo.InvariantCulture;
+
         public static Command Create()
         {
             var bvh = new Command("bvh", "Inspect and convert BVH motion capture files.");
+            bvh.Subcommands.Add(CreateInfo());
+            bvh.Subcommands.Add(CreateConvert());
+            bvh.Subcommands.Add(CreatePositions());
             return bvh;
         }
+
+        // ---- info -------------------------------------------------------------------------------------------------
+
+        static Command CreateInfo()
+        {
+            var file = new Argument<string>("file") { Description = "The BVH file" };
+            var json = new Option<bool>("--json") { Description = "Print the figures as JSON" };
+            var cmd = new Command("info", "Joints, channels, frames, frame rate, duration, skeleton height (file units and metres) and the detected rig.");
+            cmd.Arguments.Add(file);
+            cmd.Options.Add(json);
+            cmd.SetAction(parse => Guard(parse, () =>
+            {
+                var info = Describe(BvhReader.Read(parse.GetValue(file)));
+                var output = parse.InvocationConfiguration.Output;
+                if (parse.GetValue(json)) output.WriteLine(JsonSerializer.Serialize(info, new JsonSerializerOptions { WriteIndented = true }));
+                else PrintInfo(info, output);
+                return 0;
+            }));
+            return cmd;
+        }
+
+        /// <summary>What <c>bvh info</c> reports about a document.</summary>
+        public sealed class BvhInfo
+        {
+            public string File { get; set; }
+            public int Joints { get; set; }
+            public int EndSites { get; set; }
+            public int Channels { get; set; }
+            public int Frames { get; set; }
+            public double FrameTime { get; set; }
+            public double FrameRate { get; set; }
+            public double DurationSeconds { get; set; }
+            public string Root { get; set; }
+            public Dictionary<string, int> RotationOrders { get; set; }
+            public string[] PositionChannelJoints { get; set; }
+            /// <summary>Height of the zero-channel rest pose (highest minus lowest joint or End Site), in file units.</summary>
+            public double HeightUnits { get; set; }
+            /// <summary>The same in metres, when the rig (and so the unit) is known.</summary>
+            public double? HeightMetres { get; set; }
+            public string Rig { get; set; }
+            public string RigDescription { get; set; }
+            public double? MetresPerUnit { get; set; }
+            public bool? DropsFirstFrame { get; set; }
+            /// <summary>Standing head height of the canonical T-pose (the body size of model-format.md), in metres.</summary>
+            public double? BodySizeMetres { get; set; }
+            public JointInfo[] Hierarchy { get; set; }
+        }
+
+        public sealed class JointInfo
+        {
+            public string Name { get; set; }
+            public string Parent { get; set; }
+            public bool EndSite { get; set; }
+            public float[] Offset { get; set; }
+            public string[] Channels { get; set; }
+        }
+
+        public static BvhInfo Describe(BvhDocument doc)
+        {
+            var joints = doc.Joints;
+            var positions = new Vector3[joints.Count];
+            BvhForwardKinematics.ComputeRest(doc, positions, new Quaternion[joints.Count]);
+            double height = joints.Count == 0 ? 0 : positions.Max(p => p.Y) - positions.Min(p => p.Y);
+            var orders = new Dictionary<string, int>(StringComparer.Ordinal);
+            foreach (var j in joints)
+            {
+                var axes = string.Concat(j.Channels.Where(c => c.IsRotation()).Select(c => "XYZ"[c.Axis()]));
+                if (axes.Length == 0) continue;
+                orders[axes] = orders.TryGetValue(axes, out var n) ? n + 1 : 1;
+            }
+            var info = new BvhInfo
+            {
+                File = doc.SourceName,
+                Joints = joints.Count(j => !j.IsEndSite),
+                EndSites = joints.Count(j => j.IsEndSite),
+                Channels = doc.ChannelCount,
+                Frames = doc.FrameCount,
+                FrameTime = doc.FrameTime,
+                FrameRate = doc.FrameRate,
+                DurationSeconds = doc.FrameCount * doc.FrameTime,
+                Root = joints.Count > 0 ? doc.Root.Name : null,
+                RotationOrders = orders,
+                PositionChannelJoints = joints.Where(j => j.HasPositionChannels).Select(j => j.Name).ToArray(),
+                HeightUnits = height,
+                Hierarchy = joints.Select(j => new JointInfo
+                {
+                    Name = j.Name,
+                    Parent = j.Parent?.Name,
+                    EndSite = j.IsEndSite,
+                    Offset = new[] { j.Offset.X, j.Offset.Y, j.Offset.Z },
+                    Channels = j.Channels.Select(c => c.ToKeyword()).ToArray(),
+                }).ToArray(),
+            };
+            if (RigProfile.TryDetect(doc, out var rig))
+            {
+                info.Rig = rig.Name;
+                info.RigDescription = rig.Description;
+                info.MetresPerUnit = rig.UnitScale;
+                info.DropsFirstFrame = rig.DropFirstFrame;
+                info.HeightMetres = height * rig.UnitScale;
+                if (doc.FrameCount > (rig.DropFirstFrame ? 1 : 0))
+                {
+                    var canonical = CanonicalRetargeter.Retarget(BvhMotionImporter.Import(doc, rig.CreateImportSettings()), rig);
+                    var rest = new Vector3[CanonicalSkeleton.JointCount];
+                    ForwardKinematics.ComputeRest(canonical.Skeleton, rest, new Quaternion[rest.Length]);
+                    info.BodySizeMetres = rest[CanonicalSkeleton.Head].Y;
+                }
+            }
+            return info;
+        }
+
+        static void PrintInfo(BvhInfo info, TextWriter output)
+        {
+            var console = ConsoleOn(output);
+            var grid = new Grid().AddColumn().AddColumn();
+            void Row(string key, string value) => grid.AddRow(new Text(key), new Text(value));
+            Row("file", info.File);
+            Row("joints", $"{info.Joints} and {info.EndSites} End Sites, root {info.Root}");
+            Row("channels", $"{info.Channels} per frame; rotation orders {string.Join(", ", info.RotationOrders.Select(o => $"{o.Key} x{o.Value}"))}; position channels on {string.Join(", ", info.PositionChannelJoints)}");
+            Row("frames", $"{info.Frames} at {F(info.FrameRate, 3)} fps (frame time {F(info.FrameTime, 7)} s), {F(info.DurationSeconds, 3)} s");
+            Row("height", $"{F(info.HeightUnits, 3)} file units" + (info.HeightMetres.HasValue ? $" = {F(info.HeightMetres.Value, 3)} m (zero-channel rest pose)" : " (unit unknown: no rig detected)"));
+            Row("rig", info.Rig == null ? "none detected" : $"{info.Rig} ({info.RigDescription}): {F(info.MetresPerUnit.Value, 5)} m per unit, right-handed, {(info.DropsFirstFrame == true ? "frame 0 synthetic (dropped on import)" : "every frame is motion")}");
+            if (info.BodySizeMetres.HasValue) Row("body size", $"{F(info.BodySizeMetres.Value, 3)} m standing head height (canonical T-pose)");
+            console.Write(grid);
+            var table = new Table().AddColumns("joint", "parent", "offset", "channels");
+            foreach (var j in info.Hierarchy)
+                table.AddRow(Markup.Escape(j.Name), Markup.Escape(j.Parent ?? "-"),
+                    string.Join(" ", j.Offset.Select(v => F(v, 4))), j.EndSite ? "End Site" : Compact(j.Channels));
+            console.Write(table);
+        }
+
+        /// <summary>"Xposition Yposition Zposition Zrotation Yrotation Xrotation" as "pos XYZ, rot ZYX".</summary>
+        static string Compact(string[] channels)
+        {
+            var pos = string.Concat(channels.Where(c => c.EndsWith("position")).Select(c => c[0]));
+            var rot = string.Concat(channels.Where(c => c.EndsWith("rotation")).Select(c => c[0]));
+            return string.Join(", ", new[] { pos.Length > 0 ? "pos " + pos : null, rot.Length > 0 ? "rot " + rot : null }.Where(x => x != null));
+        }
+
+        // ---- convert ----------------------------------------------------------------------------------------------
+
+        static Command CreateConvert()
+        {
+            var input = new Argument<string>("in") { Description = "The BVH file to read" };
+            var outputPath = new Argument<string>("out") { Description = "The BVH file to write" };
+            var fps = new Option<double?>("--fps") { Description = "Resample to this frame rate (linear positions, slerped rotations)" };
+            var canonical = new Option<bool>("--canonical") { Description = "Retarget onto the 21-joint canonical skeleton (needs a known rig)" };
+            var to = new Option<string>("--to")
+            {
+                Description = "Write right-handed in the source file's units ('file'; centimetres with --canonical, so the file reads back " +
+                    "as canonical naming in centimetres), or in runtime space: left-handed, +Y up, metres ('runtime')",
+                DefaultValueFactory = _ => "file",
+            };
+            to.AcceptOnlyFromAmong("file", "runtime");
+            var order = new Option<string>("--order") { Description = "Rotation channel order of every written joint (default: the source root's; ZXY with --canonical)" };
+            order.AcceptOnlyFromAmong("XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX");
+            var scale = ScaleOption();
+            var cmd = new Command("convert", "Convert a BVH file: to runtime space or back, resampled with --fps, retargeted with --canonical. " +
+                "Imports with the detected rig's settings (a CMU file's synthetic frame 0 is dropped).");
+            cmd.Arguments.Add(input);
+            cmd.Arguments.Add(outputPath);
+            cmd.Options.Add(fps);
+            cmd.Options.Add(canonical);
+            cmd.Options.Add(to);
+            cmd.Options.Add(order);
+            cmd.Options.Add(scale);
+            cmd.SetAction(parse => Guard(parse, () =>
+            {
+                var doc = BvhReader.Read(parse.GetValue(input));
+                var rig = RigOrNull(doc, parse.GetValue(canonical));
+                var settings = ImportSettings(doc, rig, parse.GetValue(scale), parse.GetValue(to) == "runtime");
+                var motion = BvhMotionImporter.Import(doc, settings);
+                if (parse.GetValue(canonical)) motion = CanonicalRetargeter.Retarget(motion, rig);
+                double? rate = parse.GetValue(fps);
+                if (rate.HasValue)
+                {
+                    if (!(rate.Value > 0)) throw new ArgumentException($"--fps must be positive, got {rate.Value.ToString(s_Invariant)}");
+                    motion = MotionResampler.Resample(motion, rate.Value);
+                }
+                var rotationOrder = parse.GetValue(order) is string named && RotationOrderExtensions.TryParse(named, out var o) ? o
+                    : parse.GetValue(canonical) ? RotationOrder.ZXY : RootOrder(doc);
+                bool runtime = parse.GetValue(to) == "runtime";
+                var export = new BvhExportSettings
+                {
+                    RotationOrder = rotationOrder,
+                    MirrorX = !runtime && settings.MirrorX,
+                    UnitScale = runtime ? 1f : parse.GetValue(canonical) ? 0.01f : settings.UnitScale,
+                    SourceName = parse.GetValue(outputPath),
+                };
+                var written = SkeletalMotionExporter.ToBvh(motion, export);
+                BvhWriter.Write(written, parse.GetValue(outputPath));
+                parse.InvocationConfiguration.Output.WriteLine(
+                    $"wrote {parse.GetValue(outputPath)}: {written.Joints.Count(j => !j.IsEndSite)} joints, {written.FrameCount} frames at {F(motion.FrameRate, 3)} fps, " +
+                    $"{(runtime ? "runtime space (left-handed, metres)" : "file space")}, rotation order {rotationOrder}" +
+                    (rig != null ? $", rig {rig.Name}" : "") + (parse.GetValue(canonical) ? ", canonical skeleton" : ""));
+                return 0;
+            }));
+            return cmd;
+        }
+
+        static RotationOrder RootOrder(BvhDocument doc)
+        {
+            var axes = doc.Root.Channels.Where(c => c.IsRotation()).Select(c => c.Axis()).ToArray();
+            return axes.Length == 3 && RotationOrderExtensions.TryFromAxes(axes[0], axes[1], axes[2], out var order) ? order : RotationOrder.ZXY;
+        }
+
+        static Option<float?> ScaleOption() => new Option<float?>("--scale")
+        {
+            Description = "Metres per file unit, for a file whose rig is not recognised (or to override the rig's)",
+        };
+
+        static RigProfile RigOrNull(BvhDocument doc, bool required) =>
+            required ? RigProfile.Detect(doc) : RigProfile.TryDetect(doc, out var rig) ? rig : null;
+
+        static BvhImportSettings ImportSettings(BvhDocument doc, RigProfile rig, float? scale, bool needMetres)
+        {
+            var settings = rig?.CreateImportSettings() ?? new BvhImportSettings();
+            if (scale.HasValue) settings.UnitScale = scale.Value;
+            else if (rig == null && needMetres)
+                throw new ArgumentException($"{doc.SourceName}: the rig is not recognised, so its unit is unknown; pass --scale (metres per file unit)");
+            return settings;
+        }
+
+        // ---- positions --------------------------------------------------------------------------------------------
+
+        static Command CreatePositions()
+        {
+            var file = new Argument<string>("file") { Description = "The BVH file" };
+            var frames = new Option<string>("--frames") { Description = "Frames to export, counted in the file from 0: e.g. 0,10,20 or 100-200 (default: all)" };
+            var json = new Option<bool>("--json") { Description = "Write JSON instead of CSV" };
+            var runtime = new Option<bool>("--runtime") { Description = "Runtime space: X mirrored, metres (the rig's unit, or --scale)" };
+            var scale = ScaleOption();
+            var output = new Option<string>("--output", "-o") { Description = "Write to this file instead of the standard output" };
+            var cmd = new Command("positions", "World position of every joint, End Sites included, per frame: the file's own axes and units unless " +
+                "--runtime; CSV (frame, time, then joint.x, joint.y, joint.z per joint) or --json.");
+            cmd.Arguments.Add(file);
+            cmd.Options.Add(frames);
+            cmd.Options.Add(json);
+            cmd.Options.Add(runtime);
+            cmd.Options.Add(scale);
+            cmd.Options.Add(output);
+            cmd.SetAction(parse => Guard(parse, () =>
+            {
+                var doc = BvhReader.Read(parse.GetValue(file));
+                var selected = ParseFrames(parse.GetValue(frames), doc.FrameCount);
+                bool toRuntime = parse.GetValue(runtime);
+                float unit = 1f;
+                bool mirror = false;
+                if (toRuntime)
+                {
+                    var settings = ImportSettings(doc, RigOrNull(doc, false), parse.GetValue(scale), true);
+                    unit = settings.UnitScale;
+                    mirror = settings.MirrorX;
+                }
+                var path = parse.GetValue(output);
+                using var stream = path == null ? null : new StreamWriter(path, false, new UTF8Encoding(false));
+                WritePositions(doc, selected, toRuntime, mirror, unit, parse.GetValue(json), stream ?? parse.InvocationConfiguration.Output);
+                return 0;
+            }));
+            return cmd;
+        }
+
+        /// <summary>Frame numbers from "0,10,20", "100-200" or both; null or empty: every frame. Throws naming a bad entry.</summary>
+        public static int[] ParseFrames(string text, int frameCount)
+        {
+            if (string.IsNullOrWhiteSpace(text)) return Enumerable.Range(0, frameCount).ToArray();
+            var frames = new List<int>();
+            foreach (var part in text.Split(','))
+            {
+                var item = part.Trim();
+                int dash = item.IndexOf('-', 1);
+                if (dash > 0)
+                {
+                    int a = Frame(item.Substring(0, dash), item, frameCount), b = Frame(item.Substring(dash + 1), item, frameCount);
+                    if (b < a) throw new ArgumentException($"--frames: the range '{item}' runs backwards");
+                    for (int f = a; f <= b; f++) frames.Add(f);
+                }
+                else frames.Add(Frame(item, item, frameCount));
+            }
+            return frames.ToArray();
+        }
+
+        static int Frame(string text, string item, int frameCount)
+        {
+            if (!int.TryParse(text.Trim(), NumberStyles.None, s_Invariant, out int f))
+                throw new ArgumentException($"--frames: '{item}' is not a frame number or a range like 10-20");
+            if (f >= frameCount)
+                throw new ArgumentException($"--frames: frame {f} does not exist; the file has frames 0 to {frameCount - 1}");
+            return f;
+        }
+
+        static void WritePositions(BvhDocument doc, int[] frames, bool runtime, bool mirror, float unit, bool json, TextWriter output)
+        {
+            var joints = doc.Joints;
+            var positions = new Vector3[joints.Count];
+            var rotations = new Quaternion[joints.Count];
+            if (json)
+            {
+                using var stream = new MemoryStream();
+                using (var w = new Utf8JsonWriter(stream, new JsonWriterOptions { Indented = false }))
+                {
+                    w.WriteStartObject();
+                    w.WriteString("file", doc.SourceName);
+                    w.WriteString("space", runtime ? "runtime" : "file");
+                    w.WriteString("units", runtime ? "metres" : "file units");
+                    w.WriteNumber("frameTime", doc.FrameTime);
+                    w.WriteStartArray("joints");
+                    foreach (var j in joints) w.WriteStringValue(j.Name);
+                    w.WriteEndArray();
+                    w.WriteStartArray("parents");
+                    foreach (var j in joints) w.WriteNumberValue(j.Parent?.Index ?? -1);
+                    w.WriteEndArray();
+                    w.WriteStartArray("frames");
+                    foreach (int f in frames)
+                    {
+                        Positions(doc, f, mirror, unit, positions, rotations);
+                        w.WriteStartObject();
+                        w.WriteNumber("frame", f);
+                        w.WriteNumber("time", f * doc.FrameTime);
+                        w.WriteStartArray("positions");
+                        foreach (var p in positions)
+                        {
+                            w.WriteStartArray();
+                            w.WriteNumberValue(Round(p.X));
+                            w.WriteNumberValue(Round(p.Y));
+                            w.WriteNumberValue(Round(p.Z));
+                            w.WriteEndArray();
+                        }
+                        w.WriteEndArray();
+                        w.WriteEndObject();
+                    }
+                    w.WriteEndArray();
+                    w.WriteEndObject();
+                }
+                output.WriteLine(Encoding.UTF8.GetString(stream.ToArray()));
+                return;
+            }
+            var line = new StringBuilder("frame,time");
+            foreach (var j in joints) line.Append(',').Append(Csv(j.Name + ".x")).Append(',').Append(Csv(j.Name + ".y")).Append(',').Append(Csv(j.Name + ".z"));
+            output.WriteLine(line.ToString());
+            foreach (int f in frames)
+            {
+                Positions(doc, f, mirror, unit, positions, rotations);
+                line.Clear().Append(f.ToString(s_Invariant)).Append(',').Append((f * doc.FrameTime).ToString("0.######", s_Invariant));
+                foreach (var p in positions)
+                    line.Append(',').Append(Number(p.X)).Append(',').Append(Number(p.Y)).Append(',').Append(Number(p.Z));
+                output.WriteLine(line.ToString());
+            }
+        }
+
+        static void Positions(BvhDocument doc, int frame, bool mirror, float unit, Vector3[] positions, Quaternion[] rotations)
+        {
+            BvhForwardKinematics.Compute(doc, frame, positions, rotations);
+            for (int i = 0; i < positions.Length; i++)
+                positions[i] = (mirror ? CoordinateConversion.MirrorX(positions[i]) : positions[i]) * unit;
+        }
+
+        static string Csv(string text) => text.IndexOfAny(new[] { ',', '"', '\n' }) < 0 ? text : "\"" + text.Replace("\"", "\"\"") + "\"";
+
+        static string Number(float v) => v.ToString("0.######", s_Invariant);
+
+        static double Round(float v) => Math.Round((double)v, 6);
+
+        // ---- shared -----------------------------------------------------------------------------------------------
+
+        /// <summary>Runs a command body; bad input (a malformed file, a missing file, a bad option) prints one line and returns 1.</summary>
+        static int Guard(ParseResult parse, Func<int> body)
+        {
+            try
+            {
+                return body();
+            }
+            catch (Exception e) when (e is BvhException || e is ArgumentException || e is IOException || e is UnauthorizedAccessException)
+            {
+                parse.InvocationConfiguration.Error.WriteLine($"error: {e.Message}");
+                return 1;
+            }
+        }
+
+        static IAnsiConsole ConsoleOn(TextWriter output) => AnsiConsole.Create(new AnsiConsoleSettings
+        {
+            Out = new AnsiConsoleOutput(output),
+            Ansi = AnsiSupport.Detect,
+            ColorSystem = ColorSystemSupport.Detect,
+        });
+
+        static string F(double v, int decimals) => v.ToString("0." + new string('#', decimals), s_Invariant);
     }
 }
