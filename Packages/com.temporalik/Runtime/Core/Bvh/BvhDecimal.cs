@@ -139,10 +139,12 @@ namespace TemporalIK.Core.Bvh
                 packed = x & below;
                 if (first == 0x80UL) return -1;            // no digit
             }
-            // The number must end at a separator: the flagged byte, or the byte after the word.
+            // The number must end at a separator: the flagged byte, or (no flag: it fills the word) the byte after
+            // the word. Without a branch: whether a number fills the word is data, and a branch on it mispredicts.
             ulong separators = ~(((x + 0x5F5F5F5F5F5F5F5FUL) | x)) & (0x80 * k_Ones);
-            bool ends = endFlag == 0 ? buffer[q + 8] <= (byte)' ' : (separators & endFlag) != 0;
-            if (!ends) return -1;
+            ulong fills = (endFlag - 1) >> 63;                                  // 1 when endFlag == 0
+            ulong nextIsSeparator = (ulong)((buffer[q + 8] - 0x21) >> 31) & 1;  // 1 when that byte <= 0x20
+            if (((separators & endFlag) | (fills & nextIsSeparator)) == 0) return -1;
             int k = (int)((firstByte * 0x0102030405060708UL) >> 56) - 1;
             double d = (long)EightDigits(packed) / s_PlacedPowers[k & 7];
             float f = (float)d;
