@@ -86,13 +86,13 @@ namespace TemporalIK.Tests.Bvh
         }
 
         [Test]
-        public void MatchesFloatParseOnAMillionRandomNumbers()
+        public void MatchesFloatParseOnTwoMillionRandomNumbers()
         {
             // Random digit strings of every length and exponent, as well as floats printed shortest and near
             // midpoints, so that every path (word, two words, general, fallback) is taken.
             var random = new Random(2024);
             var text = new StringBuilder();
-            for (int n = 0; n < 1_000_000; n++)
+            for (int n = 0; n < 2_000_000; n++)
             {
                 text.Clear();
                 switch (n % 4)

@@ -38,11 +38,27 @@ namespace TemporalIK.Tests.Bvh
 
         static BvhException Fails(string text)
         {
-            var ex = Assert.Throws<BvhException>(() => BvhReader.Parse(text, "broken.bvh"));
+            var ex = Caught(() => BvhReader.Parse(text, "broken.bvh"));
             Assert.That(ex.Source, Is.EqualTo("broken.bvh"));
             Assert.That(ex.Message, Does.StartWith($"broken.bvh({ex.Line},{ex.Column}): expected "));
             Assert.That(ex.Message, Does.Contain(ex.Expected).And.Contain(ex.Found));
             return ex;
+        }
+
+        /// <summary>The BvhException that <paramref name="read"/> raises (constraint model only, so no Assert.Throws).</summary>
+        static BvhException Caught(Action read)
+        {
+            BvhException caught = null;
+            try
+            {
+                read();
+            }
+            catch (BvhException ex)
+            {
+                caught = ex;
+            }
+            Assert.That(caught, Is.Not.Null, "expected a BvhException");
+            return caught;
         }
 
         static void At(BvhException ex, int line, int column)
@@ -260,7 +276,7 @@ namespace TemporalIK.Tests.Bvh
         {
             var bytes = Encoding.ASCII.GetBytes(BvhReaderTests.Motion(2000000000, 1, "1 2 3"));
             long before = GC.GetAllocatedBytesForCurrentThread();
-            var ex = Assert.Throws<BvhException>(() => BvhReader.Read(new UnseekableStream(bytes), "pipe"));
+            var ex = Caught(() => BvhReader.Read(new UnseekableStream(bytes), "pipe"));
             Assert.That(GC.GetAllocatedBytesForCurrentThread() - before, Is.LessThan(10_000_000));
             Assert.That(ex.Found, Is.EqualTo("end of file"));
         }
@@ -346,7 +362,7 @@ namespace TemporalIK.Tests.Bvh
         [Test]
         public void ANameInTheMessageIsTheSourceGiven()
         {
-            var ex = Assert.Throws<BvhException>(() => BvhReader.Read(new MemoryStream(Encoding.ASCII.GetBytes("HIERARCHY\nROOT")), "/data/take 7.bvh"));
+            var ex = Caught(() => BvhReader.Read(new MemoryStream(Encoding.ASCII.GetBytes("HIERARCHY\nROOT")), "/data/take 7.bvh"));
             Assert.That(ex.Message, Does.StartWith("/data/take 7.bvh(2,5): "));
         }
 
