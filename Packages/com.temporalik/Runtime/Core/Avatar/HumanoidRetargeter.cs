@@ -30,6 +30,9 @@ namespace TemporalIK.Core.Avatar
             CanonicalSkeleton.RightLeg, CanonicalSkeleton.RightFoot, CanonicalSkeleton.RightToeBase, -1,
         };
 
+        // Shorter rest bones (metres) give no reliable direction.
+        const float MinBoneLength = 1e-3f;
+
         readonly int[] m_SourceIndex = new int[CanonicalSkeleton.JointCount];
         readonly bool[] m_Driven = new bool[CanonicalSkeleton.JointCount];
         readonly Quaternion[] m_Correction = new Quaternion[CanonicalSkeleton.JointCount];
@@ -84,8 +87,13 @@ namespace TemporalIK.Core.Avatar
             for (int j = 0; j < CanonicalSkeleton.JointCount; j++)
             {
                 if (!m_Driven[j]) continue;
+                // The bone runs to the next driven joint down the chain that is not at the same place in either
+                // rest pose (the CMU rig puts its Neck on Spine1, for instance).
                 int k = s_ChainChild[j];
-                while (k >= 0 && !m_Driven[k]) k = s_ChainChild[k];
+                while (k >= 0 && (!m_Driven[k]
+                                  || Vector3.Distance(sourceRest[m_SourceIndex[k]], sourceRest[m_SourceIndex[j]]) < MinBoneLength
+                                  || Vector3.Distance(avatar.Position(k), avatar.Position(j)) < MinBoneLength))
+                    k = s_ChainChild[k];
                 if (k >= 0)
                 {
                     var sourceDir = sourceRest[m_SourceIndex[k]] - sourceRest[m_SourceIndex[j]];

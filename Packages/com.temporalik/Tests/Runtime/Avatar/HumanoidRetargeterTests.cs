@@ -203,6 +203,27 @@ namespace TemporalIK.Tests.Avatar
         }
 
         [Test]
+        public void AZeroLengthRestBoneTakesItsDirectionFromTheNextJointDownTheChain()
+        {
+            // The CMU rig's Neck sits on Spine1: the chest's direction then comes from Spine1 to Head.
+            var t = RestPoses.CanonicalTPose();
+            var offsets = new System.Collections.Generic.List<Vector3>(t.RestOffsets);
+            offsets[CanonicalSkeleton.Head] += offsets[CanonicalSkeleton.Neck];
+            offsets[CanonicalSkeleton.Neck] = Vector3.Zero;
+            var source = new Skeleton(CanonicalSkeleton.JointNames, CanonicalSkeleton.Parents, offsets);
+            var avatar = RestPoses.Avatar(1f, 45f);
+            var retarget = new HumanoidRetargeter(source, avatar);
+            var global = Globals(SomePose());
+            var rotations = new Quaternion[J];
+            retarget.FromGlobalRotations(global, Vector3.Zero, rotations, out _);
+            var src = SourcePositions(source, global, Vector3.Zero);
+            // The avatar's chest turned as driven: its rest vector to the head, rotated by the chest's change.
+            var chestDelta = rotations[CanonicalSkeleton.Spine1] * Quaternion.Conjugate(avatar.Rotation(CanonicalSkeleton.Spine1));
+            var avatarChest = Vector3.Transform(avatar.Position(CanonicalSkeleton.Head) - avatar.Position(CanonicalSkeleton.Spine1), chestDelta);
+            AssertSameDirection(src[CanonicalSkeleton.Head] - src[CanonicalSkeleton.Spine1], avatarChest, "chest");
+        }
+
+        [Test]
         public void HipsHeightIsScaledByLegLengthAndTheFloorPositionIsKept()
         {
             var retarget = new HumanoidRetargeter(RestPoses.CanonicalTPose(), RestPoses.Avatar(0.8f, 0f));
