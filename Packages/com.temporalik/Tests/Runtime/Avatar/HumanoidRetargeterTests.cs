@@ -247,8 +247,7 @@ namespace TemporalIK.Tests.Avatar
         public void AMissingRequiredBoneIsNamed()
         {
             var avatar = RestPoses.Avatar(1f, 0f, CanonicalSkeleton.LeftHand);
-            var e = Assert.Throws<ArgumentException>(() => new HumanoidRetargeter(RestPoses.CanonicalTPose(), avatar));
-            Assert.That(e.Message, Does.Contain("LeftHand"));
+            Assert.That(() => new HumanoidRetargeter(RestPoses.CanonicalTPose(), avatar), Throws.TypeOf<ArgumentException>().With.Message.Contains("LeftHand"));
         }
 
         [Test]
@@ -256,8 +255,7 @@ namespace TemporalIK.Tests.Avatar
         {
             var names = new[] { "Hips", "LowerBack", "Spine" };
             var skeleton = new Skeleton(names, new[] { -1, 0, 1 }, new[] { Vector3.UnitY, 0.1f * Vector3.UnitY, 0.1f * Vector3.UnitY });
-            var e = Assert.Throws<ArgumentException>(() => new HumanoidRetargeter(skeleton, RestPoses.Avatar(1f, 0f)));
-            Assert.That(e.Message, Does.Contain("'Spine' has parent 'LowerBack', expected 'Hips'"));
+            Assert.That(() => new HumanoidRetargeter(skeleton, RestPoses.Avatar(1f, 0f)), Throws.TypeOf<ArgumentException>().With.Message.Contains("'Spine' has parent 'LowerBack', expected 'Hips'"));
         }
 
         [Test]

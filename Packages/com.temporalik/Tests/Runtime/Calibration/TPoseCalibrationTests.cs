@@ -91,8 +91,7 @@ namespace TemporalIK.Tests.Calibration
         {
             var frame = TPose();
             frame.LeftHand.IsTracked = false;
-            var e = Assert.Throws<CalibrationException>(() => TPoseCalibration.Calibrate(frame));
-            Assert.That(e.Message, Does.Contain("left controller is not tracked"));
+            Assert.That(() => TPoseCalibration.Calibrate(frame), Throws.TypeOf<CalibrationException>().With.Message.Contains("left controller is not tracked"));
         }
 
         [Test]
@@ -101,8 +100,7 @@ namespace TemporalIK.Tests.Calibration
             var frame = TPose();
             frame.LeftHand.Position = s_HeadJoint + Vector3.Transform(new Vector3(-0.25f, -0.7f, 0), s_Facing);
             frame.RightHand.Position = s_HeadJoint + Vector3.Transform(new Vector3(0.25f, -0.7f, 0), s_Facing);
-            var e = Assert.Throws<CalibrationException>(() => TPoseCalibration.Calibrate(frame));
-            Assert.That(e.Message, Does.Contain("stretch both arms"));
+            Assert.That(() => TPoseCalibration.Calibrate(frame), Throws.TypeOf<CalibrationException>().With.Message.Contains("stretch both arms"));
         }
 
         [Test]
@@ -123,8 +121,7 @@ namespace TemporalIK.Tests.Calibration
         {
             var frame = TPose();
             (frame.LeftHand, frame.RightHand) = (frame.RightHand, frame.LeftHand);
-            var e = Assert.Throws<CalibrationException>(() => TPoseCalibration.Calibrate(frame));
-            Assert.That(e.Message, Does.Contain("left controller in the left hand"));
+            Assert.That(() => TPoseCalibration.Calibrate(frame), Throws.TypeOf<CalibrationException>().With.Message.Contains("left controller in the left hand"));
         }
 
         [Test]
