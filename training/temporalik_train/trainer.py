@@ -239,7 +239,7 @@ def train(args):
         f"threads {torch.get_num_threads()}, world {ddp.world}; setup {time.time() - t_setup:.1f} s", flush=True)
 
     csv_path = os.path.join(args.out, "log.csv")
-    fields = ["epoch", "seconds", "elapsed", "lr", "train"] + \
+    fields = ["epoch", "seconds", "val_seconds", "elapsed", "lr", "train"] + \
         [f"{n}/{k}" for n in val_names for k in ("windows", "sequences")] + ["val"]
     if ddp.main and not (args.resume and os.path.isfile(csv_path)):
         with open(csv_path, "w", newline="") as f:
@@ -274,6 +274,7 @@ def train(args):
 
         row = {"epoch": epoch, "train": train_loss, "lr": opt.param_groups[0]["lr"]}
         criterion = math.nan
+        t_val = time.time()
         if ddp.main:
             seq_losses = []
             for name, v in zip(val_names, val_sets):
@@ -281,6 +282,7 @@ def train(args):
                 row[f"{name}/sequences"] = validate_sequences(net, v)
                 seq_losses.append(row[f"{name}/sequences"])
             criterion = float(np.mean(seq_losses)) if seq_losses else train_loss
+        val_seconds = time.time() - t_val
         last_epoch_seconds = time.time() - t_epoch
         elapsed = time.time() - t0
         improved = criterion < best
@@ -288,13 +290,14 @@ def train(args):
         if ddp.main:
             if improved:
                 best, best_epoch = criterion, epoch
-            row.update(seconds=round(last_epoch_seconds, 2), elapsed=round(elapsed, 1), val=criterion)
+            row.update(seconds=round(last_epoch_seconds, 2), val_seconds=round(val_seconds, 2),
+                       elapsed=round(elapsed, 1), val=criterion)
             history.append(row)
             with open(csv_path, "a", newline="") as f:
                 csv.writer(f).writerow([f"{row[k]:.6g}" if isinstance(row[k], float) else row[k] for k in fields])
             vals = "  ".join(f"{nm} {row[nm + '/windows']:.4f}/{row[nm + '/sequences']:.4f}" for nm in val_names)
             log(f"epoch {epoch:3d}  train {train_loss:.4f}  val(win/seq) {vals}  lr {row['lr']:.2g}  "
-                f"{last_epoch_seconds:5.1f} s  total {elapsed / 60:5.1f} min{'  *' if improved else ''}",
+                f"{last_epoch_seconds:5.1f} s (val {val_seconds:.1f})  total {elapsed / 60:5.1f} min{'  *' if improved else ''}",
                 flush=True)
             state = {"model": net.state_dict(), "optimizer": opt.state_dict(),
                      "scheduler": sched.state_dict() if sched is not None else None,
