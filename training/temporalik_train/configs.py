@@ -1,6 +1,7 @@
 """Named training configurations. `baseline` is the report's; `default` is what measured best within the time budget."""
 
 import dataclasses
+import json
 
 
 @dataclasses.dataclass
@@ -13,7 +14,8 @@ class Config:
     burnin: int = 0             # frames run before them, from zero state, without loss
     batch: int = 512
     lr: float = 1e-3
-    lr_schedule: str = "constant"   # "constant" or "plateau" (halve on a validation plateau)
+    lr_schedule: str = "constant"   # "constant", "plateau" (halve on a validation plateau), or "cosine-time"
+    #                                 (cosine from lr to min_lr over the time budget, set after every epoch)
     plateau_patience: int = 3
     min_lr: float = 3e-5
     weight_decay: float = 0.0
@@ -63,3 +65,18 @@ def get(name, **overrides):
     if name not in CONFIGS:
         raise ValueError(f"unknown config '{name}' (known: {', '.join(CONFIGS)})")
     return dataclasses.replace(CONFIGS[name], **{k: v for k, v in overrides.items() if v is not None})
+
+
+def parse_overrides(items):
+    """`KEY=VALUE` strings (VALUE as JSON, else a plain string) for fields of Config."""
+    fields = {f.name: f.type for f in dataclasses.fields(Config)}
+    out = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or key not in fields or key == "name":
+            raise SystemExit(f"--set {item}: expected KEY=VALUE with KEY one of {', '.join(k for k in fields if k != 'name')}")
+        try:
+            out[key] = json.loads(value)
+        except json.JSONDecodeError:
+            out[key] = value
+    return out

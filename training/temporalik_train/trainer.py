@@ -75,6 +75,12 @@ def column_weights(features, weights):
     return torch.from_numpy(w / w.mean())
 
 
+def cosine_lr(lr, min_lr, fraction):
+    """Learning rate annealed from `lr` to `min_lr` over the fraction of the time budget spent (0..1)."""
+    f = min(max(fraction, 0.0), 1.0)
+    return min_lr + (lr - min_lr) * 0.5 * (1.0 + math.cos(math.pi * f))
+
+
 def masked_loss(pred, target, mask, weights=None):
     err = (pred - target) ** 2
     err = (err * weights).mean(-1) if weights is not None else err.mean(-1)
@@ -177,7 +183,7 @@ def train(args):
     log = print if ddp.main else (lambda *a, **k: None)
     cfg = configs.get(args.config, minutes=args.minutes, max_epochs=args.epochs, patience=args.patience,
                       hidden=args.hidden, layers=args.layers, window=args.window, burnin=args.burnin,
-                      batch=args.batch, lr=args.lr)
+                      batch=args.batch, lr=args.lr, **configs.parse_overrides(getattr(args, "set", [])))
     seed_everything(args.seed)
     os.makedirs(args.out, exist_ok=True)
 
@@ -197,6 +203,8 @@ def train(args):
     net = TemporalIKNet(train_ds.input_size, train_ds.output_size, cfg.layers, cfg.hidden, cfg.dropout, *stats)
     model = DistributedDataParallel(net.core) if ddp.enabled else net.core
     opt = torch.optim.Adam(net.core.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+    if cfg.lr_schedule not in ("constant", "plateau", "cosine-time"):
+        raise SystemExit(f"unknown lr_schedule '{cfg.lr_schedule}' (constant, plateau, cosine-time)")
     sched = (torch.optim.lr_scheduler.ReduceLROnPlateau(opt, factor=0.5, patience=cfg.plateau_patience,
                                                         min_lr=cfg.min_lr)
              if cfg.lr_schedule == "plateau" else None)
@@ -310,9 +318,12 @@ def train(args):
                 stop, stop_reason = 1.0, f"no better validation loss for {cfg.patience} epochs"
             elif elapsed + last_epoch_seconds > budget:
                 stop, stop_reason = 1.0, f"time budget of {cfg.minutes:g} min"
-        stop, criterion = ddp.broadcast([stop, criterion])
+        stop, criterion, elapsed = ddp.broadcast([stop, criterion, elapsed])
         if sched is not None:
             sched.step(criterion)
+        elif cfg.lr_schedule == "cosine-time":
+            for group in opt.param_groups:
+                group["lr"] = cosine_lr(cfg.lr, cfg.min_lr, elapsed / budget)
         if stop:
             break
 

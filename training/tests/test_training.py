@@ -27,7 +27,7 @@ from temporalik_train import configs  # noqa: E402
 from temporalik_train.dataset import DataSet, DataSetError, WorldXZ, merged, normalisation  # noqa: E402
 from temporalik_train.export import attribution, export_model, verify  # noqa: E402
 from temporalik_train.model import TemporalIKNet  # noqa: E402
-from temporalik_train.trainer import WindowBatcher  # noqa: E402
+from temporalik_train.trainer import WindowBatcher, cosine_lr  # noqa: E402
 
 
 def read_json(path):
@@ -188,6 +188,14 @@ class Network(Fixture):
             steps.append(y)
         torch.testing.assert_close(torch.cat(steps, 1), whole, atol=1e-5, rtol=1e-5)
         torch.testing.assert_close(h, hn, atol=1e-5, rtol=1e-5)
+
+
+class Schedule(unittest.TestCase):
+    def test_cosine_time_anneals_from_lr_to_its_floor_over_the_budget(self):
+        self.assertAlmostEqual(cosine_lr(1e-3, 1e-5, 0.0), 1e-3)
+        self.assertAlmostEqual(cosine_lr(1e-3, 1e-5, 0.5), (1e-3 + 1e-5) / 2)
+        self.assertAlmostEqual(cosine_lr(1e-3, 1e-5, 1.0), 1e-5)
+        self.assertAlmostEqual(cosine_lr(1e-3, 1e-5, 1.7), 1e-5)
 
 
 class Export(Fixture):
