@@ -39,8 +39,8 @@ DEFAULT = Config(
     name="default",
     hidden=128,
     dropout=0.1,
-    burnin=16,
-    lr_schedule="plateau",
+    lr=2e-3,
+    lr_schedule="cosine-time",
     grad_clip=1.0,
     input_noise=0.02,
 )
