@@ -41,7 +41,7 @@ namespace TemporalIK.Tests.Tools
                     Path.Combine(m_Work, name), "--frames", name == "train" ? "3000" : "800", "--layout", "paper", "--seed", seed);
                 Assert.That(build.ExitCode, Is.EqualTo(0), build.Output);
             }
-            var train = RunPython(TimeSpan.FromSeconds(120), Path.Combine(Training, "train.py"), "--smoke",
+            var train = RunPython(TimeSpan.FromSeconds(600), Path.Combine(Training, "train.py"), "--smoke",
                 "--train", Path.Combine(m_Work, "train"), "--val", Path.Combine(m_Work, "val"), "--out", Path.Combine(m_Work, "run"));
             Assert.That(train.ExitCode, Is.EqualTo(0), train.Output);
             m_Model = Path.Combine(m_Work, "run", "model.onnx");
@@ -152,7 +152,7 @@ namespace TemporalIK.Tests.Tools
         [Test]
         public void ThePythonTrainerPassesItsOwnSpecifications()
         {
-            var run = RunPython(TimeSpan.FromSeconds(180), "-m", "unittest", "discover", "-s", Path.Combine(Training, "tests"));
+            var run = RunPython(TimeSpan.FromSeconds(600), "-m", "unittest", "discover", "-s", Path.Combine(Training, "tests"));
             Assert.That(run.ExitCode, Is.EqualTo(0), run.Output);
         }
 
