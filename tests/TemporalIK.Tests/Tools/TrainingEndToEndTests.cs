@@ -6,13 +6,19 @@ using System.Linq;
 using System.Text.Json;
 using Microsoft.ML.OnnxRuntime;
 using NUnit.Framework;
+using TemporalIK.Cli;
+using TemporalIK.Core.Kinematics;
+using TemporalIK.Core.Retargeting;
+using TemporalIK.Core.Tracking;
+using TemporalIK.Inference;
 
 namespace TemporalIK.Tests.Tools
 {
     /// <summary>
-    /// The contract between the Python trainer and the C# runtime (issue 10 item 8): a tiny data set, a few
-    /// seconds of training, ONNX export, then ONNX Runtime loads the model, finds its metadata, and reproduces
-    /// what torch computed for the reference inputs the exporter wrote beside it.
+    /// The contract between the Python trainer and the C# runtime (issue 10 item 8): <c>temporalik dataset build</c>
+    /// on the sample walk, a few seconds of training, ONNX export, then the runtime's <see cref="PosePredictor"/>
+    /// loads the model (its metadata checked against the graph) and predicts, and ONNX Runtime reproduces what
+    /// torch computed for the reference inputs the exporter wrote beside the model.
     /// Needs Debian's python3-torch and python3-onnx (installed by .ci/run); skips cleanly without them.
     /// </summary>
     [TestFixture]
@@ -25,6 +31,31 @@ namespace TemporalIK.Tests.Tools
 
         static string Training => Path.Combine(TestData.RepoRoot, "training");
 
+        static string Walk => TestData.PackageFile("Samples~/Mocap Playback/walk.bvh");
+
+        JsonElement DatasetValue(string key)
+        {
+            using var dataset = JsonDocument.Parse(File.ReadAllText(Path.Combine(m_Work, "data", "dataset.json")));
+            return dataset.RootElement.GetProperty(key).Clone();
+        }
+
+        [Test]
+        public void ThePosePredictorLoadsTheTrainedModelAndPredictsAWholeBody()
+        {
+            using var predictor = PosePredictor.Load(m_Model);
+            Assert.That(predictor.Metadata.FeatureName, Is.EqualTo(DatasetValue("features").GetProperty("name").GetString()));
+            Assert.That(predictor.Metadata.InputSize, Is.EqualTo(DatasetValue("inputSize").GetInt32()));
+            Assert.That(predictor.Metadata.OutputSize, Is.EqualTo(DatasetValue("outputSize").GetInt32()));
+
+            var recording = new TrackerSynthesizer().Synthesize(CanonicalMotionLoader.Load(Walk));
+            var motion = predictor.PredictRecording(recording);
+
+            Assert.That(motion.FrameRate, Is.EqualTo(predictor.FrameRate));
+            Assert.That(motion.FrameCount, Is.EqualTo((int)Math.Floor(recording.Duration * predictor.FrameRate + 1e-6) + 1).Within(1));
+            Assert.That(motion.Skeleton.JointCount, Is.EqualTo(CanonicalSkeleton.JointCount));
+            Assert.That(predictor.ModelFaults, Is.EqualTo(0));
+        }
+
         [OneTimeSetUp]
         public void TrainTinyModel()
         {
@@ -34,15 +65,10 @@ namespace TemporalIK.Tests.Tools
 
             m_Work = Path.Combine(Path.GetTempPath(), "temporalik-e2e-" + Guid.NewGuid().ToString("N"));
             Directory.CreateDirectory(m_Work);
-            // The synthetic fixture stands in for `temporalik dataset build` until the builder lands; the format is the same.
-            foreach (var (name, seed) in new[] { ("train", "0"), ("val", "1") })
-            {
-                var build = RunPython(TimeSpan.FromSeconds(60), Path.Combine(Training, "tests", "synthetic.py"),
-                    Path.Combine(m_Work, name), "--frames", name == "train" ? "3000" : "800", "--layout", "paper", "--seed", seed);
-                Assert.That(build.ExitCode, Is.EqualTo(0), build.Output);
-            }
+            Assert.That(Program.BuildRoot().Parse(new[] { "dataset", "build", Walk, "-o", Path.Combine(m_Work, "data"),
+                "--mirror", "--yaw-copies", "2", "--jobs", "1" }).Invoke(), Is.EqualTo(0), "dataset build");
             var train = RunPython(TimeSpan.FromSeconds(600), Path.Combine(Training, "train.py"), "--smoke",
-                "--train", Path.Combine(m_Work, "train"), "--val", Path.Combine(m_Work, "val"), "--out", Path.Combine(m_Work, "run"));
+                "--train", Path.Combine(m_Work, "data"), "--val", Path.Combine(m_Work, "data"), "--out", Path.Combine(m_Work, "run"));
             Assert.That(train.ExitCode, Is.EqualTo(0), train.Output);
             m_Model = Path.Combine(m_Work, "run", "model.onnx");
         }
@@ -63,15 +89,12 @@ namespace TemporalIK.Tests.Tools
             Assert.That(root.GetProperty("format").GetString(), Is.EqualTo("temporalik-model"));
             Assert.That(root.GetProperty("formatVersion").GetInt32(), Is.EqualTo(1));
             Assert.That(root.GetProperty("normalization").GetString(), Is.EqualTo("baked"));
-            Assert.That(root.GetProperty("frameRate").GetDouble(), Is.EqualTo(50.0));
-            Assert.That(root.GetProperty("features").GetProperty("name").GetString(), Is.EqualTo("paper"));
-            Assert.That(root.GetProperty("skeleton").GetProperty("joints").GetArrayLength(), Is.EqualTo(21));
+            Assert.That(root.GetProperty("frameRate").GetDouble(), Is.EqualTo(DatasetValue("frameRate").GetDouble()));
             Assert.That(root.GetProperty("training").GetProperty("epochs").GetInt32(), Is.EqualTo(2));
-
-            using var dataset = JsonDocument.Parse(File.ReadAllText(Path.Combine(m_Work, "train", "dataset.json")));
-            Assert.That(JsonSerializer.Serialize(root.GetProperty("features")),
-                Is.EqualTo(JsonSerializer.Serialize(dataset.RootElement.GetProperty("features"))),
-                "the layout is copied verbatim from dataset.json");
+            Assert.That(root.GetProperty("license").GetString(), Does.Contain("mocap.cs.cmu.edu"), "the sample walk is CMU motion");
+            foreach (var key in new[] { "features", "skeleton" })
+                Assert.That(JsonSerializer.Serialize(root.GetProperty(key)), Is.EqualTo(JsonSerializer.Serialize(DatasetValue(key))),
+                    $"{key} is copied verbatim from dataset.json");
         }
 
         [Test]
@@ -84,9 +107,9 @@ namespace TemporalIK.Tests.Tools
 
             Assert.That(session.InputMetadata.Keys, Is.EqualTo(new[] { "x", "h0", "c0" }));
             Assert.That(session.OutputMetadata.Keys, Is.EqualTo(new[] { "y", "hn", "cn" }));
-            Assert.That(session.InputMetadata["x"].Dimensions, Is.EqualTo(new[] { -1, -1, 27 }), "x is [batch, seq, 27]");
+            Assert.That(session.InputMetadata["x"].Dimensions, Is.EqualTo(new[] { -1, -1, DatasetValue("inputSize").GetInt32() }));
             Assert.That(session.InputMetadata["h0"].Dimensions, Is.EqualTo(new[] { layers, -1, hidden }));
-            Assert.That(session.OutputMetadata["y"].Dimensions, Is.EqualTo(new[] { -1, -1, 129 }));
+            Assert.That(session.OutputMetadata["y"].Dimensions, Is.EqualTo(new[] { -1, -1, DatasetValue("outputSize").GetInt32() }));
             Assert.That(session.OutputMetadata["cn"].Dimensions, Is.EqualTo(new[] { layers, -1, hidden }));
         }
 
