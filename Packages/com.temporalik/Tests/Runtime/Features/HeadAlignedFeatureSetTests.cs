@@ -163,10 +163,9 @@ namespace TemporalIK.Tests.Features
             var input = new float[set.InputSize];
             var output = new float[set.OutputSize];
             pose.SetFromMotion(motion, 0);
-            for (int f = 0; f < 2; f++) Tick(f); // warm up (JIT)
-            long before = GC.GetAllocatedBytesForCurrentThread();
-            for (int f = 0; f < frames.Length; f++) Tick(f);
-            Assert.That(GC.GetAllocatedBytesForCurrentThread() - before, Is.EqualTo(0));
+            long allocated = Allocations.Of(() => { for (int f = 0; f < frames.Length; f++) Tick(f); },
+                warmUp: () => { for (int f = 0; f < 2; f++) Tick(f); });
+            Assert.That(allocated, Is.EqualTo(0));
 
             void Tick(int f)
             {

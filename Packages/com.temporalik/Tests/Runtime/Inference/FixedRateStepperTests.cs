@@ -186,13 +186,15 @@ namespace TemporalIK.Tests.Inference
             var pose = new CanonicalPose(predictor.Skeleton);
             var samples = SyntheticTracking.Sampled(90, 2);
             for (int i = 0; i < 90; i++) { stepper.AddSample(samples[i]); stepper.Evaluate(samples[i].Time, pose); }
-            long before = GC.GetAllocatedBytesForCurrentThread();
-            for (int i = 90; i < samples.Length; i++)
+            long allocated = Allocations.Of(() =>
             {
-                stepper.AddSample(samples[i]);
-                stepper.Evaluate(samples[i].Time + 0.005, pose, out _);
-            }
-            Assert.That(GC.GetAllocatedBytesForCurrentThread() - before, Is.EqualTo(0));
+                for (int i = 90; i < samples.Length; i++)
+                {
+                    stepper.AddSample(samples[i]);
+                    stepper.Evaluate(samples[i].Time + 0.005, pose, out _);
+                }
+            }, warmUp: () => { });
+            Assert.That(allocated, Is.EqualTo(0));
         }
     }
 }

@@ -113,14 +113,14 @@ namespace TemporalIK.Tests.Inference
         public void HundredThousandStepsAllocateNoManagedMemory()
         {
             using var lstm = Open();
-            for (int i = 0; i < 100; i++) lstm.Step(); // warm-up: JIT, ORT's first-run allocations
-            long before = GC.GetAllocatedBytesForCurrentThread();
-            for (int i = 0; i < 100_000; i++)
+            long allocated = Allocations.Of(() =>
             {
-                lstm.Input[i % lstm.InputSize] = (i & 1023) * 1e-3f;
-                lstm.Step();
-            }
-            long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
+                for (int i = 0; i < 100_000; i++)
+                {
+                    lstm.Input[i % lstm.InputSize] = (i & 1023) * 1e-3f;
+                    lstm.Step();
+                }
+            }, warmUp: () => { for (int i = 0; i < 100; i++) lstm.Step(); }); // JIT, ORT's first-run allocations
             Assert.That(allocated, Is.EqualTo(0), "bytes allocated over 100,000 steps");
             Assert.That(lstm.Output.ToArray(), Has.All.Matches<float>(v => !float.IsNaN(v)));
         }

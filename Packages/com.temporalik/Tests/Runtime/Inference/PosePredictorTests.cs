@@ -278,15 +278,16 @@ namespace TemporalIK.Tests.Inference
             using var predictor = Open();
             var frames = new TrackerFrame[1000];
             for (int k = 0; k < frames.Length; k++) frames[k] = Tick(k);
-            for (int k = 0; k < 200; k++) predictor.Step(frames[k]);
-            long before = GC.GetAllocatedBytesForCurrentThread();
-            for (int k = 0; k < 20_000; k++)
+            long allocated = Allocations.Of(() =>
             {
-                var frame = frames[k % frames.Length];
-                frame.Time = (k + 200) / 50.0;
-                predictor.Step(frame);
-            }
-            Assert.That(GC.GetAllocatedBytesForCurrentThread() - before, Is.EqualTo(0), "bytes over 20,000 full steps (features, inference, decode, FK)");
+                for (int k = 0; k < 20_000; k++)
+                {
+                    var frame = frames[k % frames.Length];
+                    frame.Time = (k + 200) / 50.0;
+                    predictor.Step(frame);
+                }
+            }, warmUp: () => { for (int k = 0; k < 200; k++) predictor.Step(frames[k]); });
+            Assert.That(allocated, Is.EqualTo(0), "bytes over 20,000 full steps (features, inference, decode, FK)");
         }
 
         [Test]

@@ -98,9 +98,7 @@ namespace TemporalIK.Tests.Kinematics
             var rotations = new Quaternion[4];
             BvhForwardKinematics.Compute(doc, 0, positions, rotations);
 
-            long before = GC.GetAllocatedBytesForCurrentThread();
-            for (int i = 0; i < 1000; i++) BvhForwardKinematics.Compute(doc, i & 1, positions, rotations);
-            long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
+            long allocated = Allocations.Of(() => { for (int i = 0; i < 1000; i++) BvhForwardKinematics.Compute(doc, i & 1, positions, rotations); });
 
             Assert.That(allocated, Is.EqualTo(0));
         }

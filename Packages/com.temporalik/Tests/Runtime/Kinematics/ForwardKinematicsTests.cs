@@ -47,10 +47,9 @@ namespace TemporalIK.Tests.Kinematics
             var globals = new Quaternion[3];
             ForwardKinematics.Compute(motion, 0, positions, globals);
 
-            long before = GC.GetAllocatedBytesForCurrentThread();
-            for (int i = 0; i < 1000; i++) ForwardKinematics.Compute(motion, i & 1, positions, globals);
+            long allocated = Allocations.Of(() => { for (int i = 0; i < 1000; i++) ForwardKinematics.Compute(motion, i & 1, positions, globals); });
 
-            Assert.That(GC.GetAllocatedBytesForCurrentThread() - before, Is.EqualTo(0));
+            Assert.That(allocated, Is.EqualTo(0));
         }
 
         [Test]
