@@ -5,6 +5,7 @@ using System.IO;
 using System.Linq;
 using Spectre.Console;
 using TemporalIK.Cli.Evaluation;
+using TemporalIK.Core.PostProcessing;
 using TemporalIK.Inference;
 
 namespace TemporalIK.Cli.Commands
@@ -26,17 +27,26 @@ namespace TemporalIK.Cli.Commands
                 Description = "Score poses on the performer's own skeleton (default) or on each estimator's skeleton (the model's reference scaled to the body size).",
                 DefaultValueFactory = _ => EvaluationSkeleton.Performer,
             };
+            var post = new Option<string>("--post")
+            {
+                Description = "Post-processing configurations to score beside the raw network, one row each (the network runs once): a comma-separated list of " +
+                              PostProcessingConfigurations.Stages + ", stages joined by '+', e.g. none,smooth,pin,ground,all.",
+            };
             var command = new Command("eval", "Evaluate a model (and baselines) on folders of mocap, stepping tick by tick as at run time.")
             {
-                model, data, compare, meanPose, noBaselines, output, json, skeleton,
+                model, data, compare, meanPose, noBaselines, output, json, skeleton, post,
             };
             command.SetAction(parse =>
             {
                 var estimators = new List<IPoseEstimator>();
                 try
                 {
+                    var configurations = PostProcessingConfigurations.Parse(parse.GetValue(post), PoseProcessorSettings.Default);
                     var main = new ModelEstimator("model", parse.GetValue(model).FullName);
                     estimators.Add(main);
+                    foreach (var (name, settings) in configurations)
+                        if (settings.HasValue)
+                            estimators.Add(new PostProcessedEstimator("model+" + name, main, settings.Value, () => main.Predictor.Calibration));
                     foreach (var spec in parse.GetValue(compare) ?? Array.Empty<string>())
                     {
                         int eq = spec.IndexOf('=');
@@ -103,6 +113,18 @@ namespace TemporalIK.Cli.Commands
                         $"{s.MeanGeodesicErrorDeg:F2}", $"{s.JitterPredicted:F1} ({s.JitterTruth:F1})");
                 }
                 AnsiConsole.Write(table);
+                var ground = new Table().Title($"{g.Name}: devices and ground")
+                    .AddColumns("estimator", "on device ≤0.5 cm % of reachable (head/left/right)", "hands reachable %", "device cm when reachable", "foot skating cm/s (truth)", "floor pen. cm (truth)", "below floor % (truth)");
+                for (int e = 0; e < results.Estimators.Count; e++)
+                {
+                    var s = g.Accumulators[e].Summarize();
+                    ground.AddRow(results.Estimators[e], $"{100 * s.PinnedFraction[0]:F1} / {100 * s.PinnedFraction[1]:F1} / {100 * s.PinnedFraction[2]:F1}",
+                        $"{100 * s.ReachableFraction[1]:F1} / {100 * s.ReachableFraction[2]:F1}",
+                        $"{s.ReachableDeviceDistanceCm[0]:F2} / {s.ReachableDeviceDistanceCm[1]:F2} / {s.ReachableDeviceDistanceCm[2]:F2}",
+                        $"{s.FootSkatingCmPerS:F1} ({s.FootSkatingTruthCmPerS:F1})", $"{s.FloorPenetrationCm:F2} ({s.FloorPenetrationTruthCm:F2})",
+                        $"{100 * s.PenetratingFrameFraction:F1} ({100 * s.PenetratingFrameFractionTruth:F1})");
+                }
+                AnsiConsole.Write(ground);
             }
         }
     }

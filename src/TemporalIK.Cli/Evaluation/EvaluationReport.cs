@@ -15,13 +15,19 @@ namespace TemporalIK.Cli.Evaluation
     {
         static string F(double v, int digits = 2) => v.ToString("F" + digits, CultureInfo.InvariantCulture);
 
+        static string Pct(double fraction) => (100 * fraction).ToString("F1", CultureInfo.InvariantCulture);
+
         public static string Markdown(EvaluationResults results, string title)
         {
             var sb = new StringBuilder();
             sb.AppendLine($"# {title}").AppendLine();
             sb.AppendLine($"Stepped tick by tick at {F(results.FrameRate, 0)} Hz with carried state, from a fresh state per motion; " +
                           "inputs synthesised from the mocap by FK. Positions in cm, rotations in degrees (local; Euler = the report's Table 4.2 " +
-                          "mean absolute channel difference, Unity's order; geodesic = angle between rotations), jitter = mean jerk in m/s³.").AppendLine();
+                          "mean absolute channel difference, Unity's order; geodesic = angle between rotations), jitter = mean jerk in m/s³. " +
+                          "Second table: a hand is reachable when the predicted arm (Arm to Hand) is long enough for its device; a true foot joint " +
+                          $"(Foot, ToeBase) is in contact within {PoseErrorAccumulator.ContactHeight * 100:0} cm of its standing height and slower than " +
+                          $"{PoseErrorAccumulator.ContactSpeed:0.##} m/s; skating = the predicted joint's speed over the floor then; penetration = the deepest " +
+                          "foot joint below its standing height.").AppendLine();
             foreach (var g in results.Folders.Append(results.Overall))
             {
                 sb.AppendLine($"## {g.Name} ({g.Accumulators[0].FrameCount} frames)").AppendLine();
@@ -33,6 +39,18 @@ namespace TemporalIK.Cli.Evaluation
                     sb.AppendLine($"| {results.Estimators[e]} | {F(s.MeanJointPositionErrorCm)} | {F(s.LowerBodyPositionErrorCm)} | {F(s.HipPositionErrorCm)} | " +
                                   $"{F(s.DeviceDistanceCm[0])} | {F(s.DeviceDistanceCm[1])} | {F(s.DeviceDistanceCm[2])} | {F(s.MeanEulerErrorDeg)} | " +
                                   $"{F(s.MeanGeodesicErrorDeg)} | {F(s.JitterPredicted, 1)} ({F(s.JitterTruth, 1)}) |");
+                }
+                sb.AppendLine();
+                sb.AppendLine("| estimator | on device ≤ 0.5 cm, head / left / right (% of reachable frames) | hands reachable % | device cm when reachable | foot skating cm/s (truth) | floor penetration cm (truth) | frames below floor % (truth) |");
+                sb.AppendLine("|---|---|---|---|---|---|---|");
+                for (int e = 0; e < results.Estimators.Count; e++)
+                {
+                    var s = g.Accumulators[e].Summarize();
+                    sb.AppendLine($"| {results.Estimators[e]} | {Pct(s.PinnedFraction[0])} / {Pct(s.PinnedFraction[1])} / {Pct(s.PinnedFraction[2])} | " +
+                                  $"{Pct(s.ReachableFraction[1])} / {Pct(s.ReachableFraction[2])} | " +
+                                  $"{F(s.ReachableDeviceDistanceCm[0])} / {F(s.ReachableDeviceDistanceCm[1])} / {F(s.ReachableDeviceDistanceCm[2])} | " +
+                                  $"{F(s.FootSkatingCmPerS, 1)} ({F(s.FootSkatingTruthCmPerS, 1)}) | {F(s.FloorPenetrationCm)} ({F(s.FloorPenetrationTruthCm)}) | " +
+                                  $"{Pct(s.PenetratingFrameFraction)} ({Pct(s.PenetratingFrameFractionTruth)}) |");
                 }
                 sb.AppendLine();
             }
@@ -104,6 +122,16 @@ namespace TemporalIK.Cli.Evaluation
                 ["meanGeodesicErrorDeg"] = s.MeanGeodesicErrorDeg,
                 ["jitter"] = s.JitterPredicted,
                 ["jitterTruth"] = s.JitterTruth,
+                ["pinnedFraction"] = new JsonObject { ["head"] = s.PinnedFraction[0], ["leftHand"] = s.PinnedFraction[1], ["rightHand"] = s.PinnedFraction[2] },
+                ["reachableFraction"] = new JsonObject { ["head"] = s.ReachableFraction[0], ["leftHand"] = s.ReachableFraction[1], ["rightHand"] = s.ReachableFraction[2] },
+                ["reachableDeviceDistanceCm"] = new JsonObject { ["head"] = s.ReachableDeviceDistanceCm[0], ["leftHand"] = s.ReachableDeviceDistanceCm[1], ["rightHand"] = s.ReachableDeviceDistanceCm[2] },
+                ["contactFraction"] = s.ContactFraction,
+                ["footSkatingCmPerS"] = s.FootSkatingCmPerS,
+                ["footSkatingTruthCmPerS"] = s.FootSkatingTruthCmPerS,
+                ["floorPenetrationCm"] = s.FloorPenetrationCm,
+                ["floorPenetrationTruthCm"] = s.FloorPenetrationTruthCm,
+                ["penetratingFrameFraction"] = s.PenetratingFrameFraction,
+                ["penetratingFrameFractionTruth"] = s.PenetratingFrameFractionTruth,
                 ["jointPositionErrorCm"] = PerJoint(s.JointPositionErrorCm),
                 ["jointGeodesicErrorDeg"] = PerJoint(s.JointGeodesicErrorDeg),
                 ["jointEulerErrorDeg"] = PerJoint(s.JointEulerErrorDeg),

@@ -65,33 +65,37 @@ namespace TemporalIK.Cli.Evaluation
             var truthPose = new CanonicalPose(truth.Skeleton);
             var reposed = new CanonicalPose(truth.Skeleton);
             var motion = results.AddMotion(folder, motionName, truth.FrameCount, bodySize);
+            var accumulators = new PoseErrorAccumulator[estimators.Count][];
             for (int e = 0; e < estimators.Count; e++)
             {
                 var estimator = estimators[e];
                 estimator.BodySize = bodySize;
+                if (estimator is IScoringSkeletonAware aware) aware.SetScoringSkeleton(Skeleton == EvaluationSkeleton.Performer ? truth.Skeleton : null);
                 estimator.Reset();
-                var perMotion = motion.Accumulators[e];
-                var perFolder = results.Folder(folder).Accumulators[e];
-                var overall = results.Overall.Accumulators[e];
-                for (int f = 0; f < truth.FrameCount; f++)
+                accumulators[e] = new[] { motion.Accumulators[e], results.Folder(folder).Accumulators[e], results.Overall.Accumulators[e] };
+                foreach (var a in accumulators[e]) a.BeginMotion(truth.Skeleton);
+            }
+            // Tick by tick, every estimator in list order: a post-processed estimator reads the pose its source has just made.
+            for (int f = 0; f < truth.FrameCount; f++)
+            {
+                truthPose.SetFromMotion(truth, f);
+                for (int e = 0; e < estimators.Count; e++)
                 {
+                    var estimator = estimators[e];
                     estimator.Step(recording.Frames[f]);
-                    truthPose.SetFromMotion(truth, f);
                     var p = estimator.Pose;
-                    if (Skeleton == EvaluationSkeleton.Performer)
+                    if (Skeleton == EvaluationSkeleton.Performer && !ReferenceEquals(p.Skeleton, truth.Skeleton))
                     {
                         reposed.RootPosition = p.RootPosition;
                         p.LocalRotations.CopyTo(reposed.LocalRotations, 0);
                         reposed.ComputeGlobals();
                         p = reposed;
                     }
-                    perMotion.Add(p.GlobalPositions, p.LocalRotations, truthPose.GlobalPositions, truthPose.LocalRotations);
-                    perFolder.Add(p.GlobalPositions, p.LocalRotations, truthPose.GlobalPositions, truthPose.LocalRotations);
-                    overall.Add(p.GlobalPositions, p.LocalRotations, truthPose.GlobalPositions, truthPose.LocalRotations);
+                    foreach (var a in accumulators[e]) a.Add(p.GlobalPositions, p.LocalRotations, truthPose.GlobalPositions, truthPose.LocalRotations);
                 }
-                perFolder.EndMotion();
-                overall.EndMotion();
             }
+            for (int e = 0; e < estimators.Count; e++)
+                foreach (var a in accumulators[e]) a.EndMotion();
         }
 
         static string FolderName(string folder) => Path.GetFileName(Path.TrimEndingDirectorySeparator(Path.GetFullPath(folder)));

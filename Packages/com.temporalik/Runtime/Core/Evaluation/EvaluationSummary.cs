@@ -45,6 +45,38 @@ namespace TemporalIK.Core.Evaluation
         /// <summary>Mean jerk magnitude of the true joint positions, m/s³.</summary>
         public double JitterTruth { get; set; }
 
+        /// <summary>Per device (head, left, right): share of the frames whose predicted arm could reach the device (the head always counts).</summary>
+        public double[] ReachableFraction { get; } = new double[3];
+
+        /// <summary>Per device: mean distance from its joint on the frames counted in <see cref="ReachableFraction"/>, cm.</summary>
+        public double[] ReachableDeviceDistanceCm { get; } = new double[3];
+
+        /// <summary>Per device: share of those frames with the joint within <see cref="PoseErrorAccumulator.PinnedDistance"/> of the device.</summary>
+        public double[] PinnedFraction { get; } = new double[3];
+
+        /// <summary>Share of foot-joint samples (Foot, ToeBase, both sides) whose true joint is in contact with the floor.</summary>
+        public double ContactFraction { get; set; }
+
+        /// <summary>Foot skating: mean speed over the floor of the predicted foot joints while the true ones are in contact, cm/s.</summary>
+        public double FootSkatingCmPerS { get; set; }
+
+        /// <summary>The true foot joints' own speed over the floor on the same samples (what the contact test lets through), cm/s.</summary>
+        public double FootSkatingTruthCmPerS { get; set; }
+
+        /// <summary>Mean over frames of the deepest foot joint's depth below its standing height above the floor, cm.</summary>
+        public double FloorPenetrationCm { get; set; }
+
+        /// <summary>The same for the true pose, cm.</summary>
+        public double FloorPenetrationTruthCm { get; set; }
+
+        /// <summary>Share of frames with a predicted foot joint more than <see cref="PoseErrorAccumulator.PenetrationTolerance"/> below its standing height.</summary>
+        public double PenetratingFrameFraction { get; set; }
+
+        /// <summary>The same for the true pose.</summary>
+        public double PenetratingFrameFractionTruth { get; set; }
+
+        public double FootSkatingRatio => FootSkatingTruthCmPerS > 0 ? FootSkatingCmPerS / FootSkatingTruthCmPerS : 0;
+
         public double JitterRatio => JitterTruth > 0 ? JitterPredicted / JitterTruth : 0;
 
         public double MeanDeviceDistanceCm => (DeviceDistanceCm[0] + DeviceDistanceCm[1] + DeviceDistanceCm[2]) / 3;

@@ -8,6 +8,8 @@ namespace TemporalIK.Core.Evaluation
     /// Accumulates the evaluation metrics of predicted canonical poses against ground truth, frame by frame,
     /// over any number of motions. Feed each motion's frames in order and call <see cref="EndMotion"/> between
     /// motions (jitter differences never straddle two motions). Positions are global in metres, rotations local.
+    /// Call <see cref="BeginMotion"/> before a motion for the ground figures (foot skating, floor penetration): they
+    /// need the performer's standing foot heights.
     /// </summary>
     public sealed class PoseErrorAccumulator
     {
@@ -22,6 +24,20 @@ namespace TemporalIK.Core.Evaluation
 
         static readonly int[] s_TrackedJoints = { CanonicalSkeleton.Head, CanonicalSkeleton.LeftHand, CanonicalSkeleton.RightHand };
 
+        static readonly int[] s_FootJoints = { CanonicalSkeleton.LeftFoot, CanonicalSkeleton.LeftToeBase, CanonicalSkeleton.RightFoot, CanonicalSkeleton.RightToeBase };
+
+        /// <summary>A true foot joint (Foot, ToeBase) is in contact within this height above where it is when standing, metres…</summary>
+        public const float ContactHeight = 0.05f;
+
+        /// <summary>…and while it moves slower than this, m/s.</summary>
+        public const float ContactSpeed = 0.25f;
+
+        /// <summary>A frame penetrates the floor when a foot joint is this far below its standing height, metres.</summary>
+        public const float PenetrationTolerance = 0.01f;
+
+        /// <summary>A tracked joint is on its device within this distance, metres.</summary>
+        public const float PinnedDistance = 0.005f;
+
         readonly int m_JointCount;
         readonly double m_FrameRate;
         readonly double[] m_EulerSum, m_GeodesicSum, m_PositionSum;
@@ -35,6 +51,19 @@ namespace TemporalIK.Core.Evaluation
         int m_HistoryCount;
         double m_PredictedJerkSum, m_TruthJerkSum;
         long m_JerkSamples;
+
+        // Ground: the floor and each foot joint's standing height above it (s_FootJoints order).
+        readonly float[] m_StandingHeights = new float[4];
+        float m_Floor;
+        double m_SkateSum, m_SkateTruthSum;
+        long m_ContactSamples;
+        double m_PenetrationSum, m_PenetrationTruthSum;
+        long m_PenetratingFrames, m_PenetratingTruthFrames;
+
+        // Device distance on the frames the predicted arm could reach its device (the head always can).
+        readonly double[] m_ReachableSum = new double[3];
+        readonly long[] m_ReachableFrames = new long[3];
+        readonly long[] m_PinnedFrames = new long[3];
 
         public PoseErrorAccumulator(double frameRate, int jointCount = CanonicalSkeleton.JointCount)
         {
@@ -70,13 +99,71 @@ namespace TemporalIK.Core.Evaluation
             }
             m_HipSum += Vector3.Distance(predictedPositions[CanonicalSkeleton.Hips], truthPositions[CanonicalSkeleton.Hips]);
             for (int d = 0; d < 3; d++)
-                m_DeviceSum[d] += Vector3.Distance(predictedPositions[s_TrackedJoints[d]], truthPositions[s_TrackedJoints[d]]);
+            {
+                float distance = Vector3.Distance(predictedPositions[s_TrackedJoints[d]], truthPositions[s_TrackedJoints[d]]);
+                m_DeviceSum[d] += distance;
+                if (d > 0 && !CanReach(predictedPositions, d == 1 ? CanonicalSkeleton.LeftArm : CanonicalSkeleton.RightArm, truthPositions[s_TrackedJoints[d]]))
+                    continue;
+                m_ReachableSum[d] += distance;
+                m_ReachableFrames[d]++;
+                if (distance <= PinnedDistance) m_PinnedFrames[d]++;
+            }
             m_Frames++;
+            AddGround(predictedPositions, truthPositions);
             AddJerk(predictedPositions, truthPositions);
         }
 
-        /// <summary>Ends the current motion: the next frame starts a new jerk history.</summary>
+        /// <summary>
+        /// Starts a motion scored on <paramref name="skeleton"/> (the performer's canonical skeleton): its rest pose gives
+        /// the foot joints' standing heights above its lowest joint, for contacts and floor penetration. Also ends the
+        /// previous motion (<see cref="EndMotion"/>).
+        /// </summary>
+        public void BeginMotion(Skeleton skeleton, float floorHeight = 0)
+        {
+            if (skeleton == null) throw new ArgumentNullException(nameof(skeleton));
+            if (skeleton.JointCount != m_JointCount) throw new ArgumentException($"expected a skeleton of {m_JointCount} canonical joints, got {skeleton.JointCount}");
+            var positions = new Vector3[skeleton.JointCount];
+            ForwardKinematics.ComputeRest(skeleton, positions, new Quaternion[skeleton.JointCount]);
+            float lowest = float.MaxValue;
+            foreach (var p in positions) lowest = Math.Min(lowest, p.Y);
+            for (int i = 0; i < s_FootJoints.Length; i++) m_StandingHeights[i] = positions[s_FootJoints[i]].Y - lowest;
+            m_Floor = floorHeight;
+            EndMotion();
+        }
+
+        /// <summary>Ends the current motion: the next frame starts a new jerk and speed history.</summary>
         public void EndMotion() => m_HistoryCount = 0;
+
+        // Whether the device's joint position is within the arm's length of its upper joint (Arm), bones as predicted.
+        static bool CanReach(ReadOnlySpan<Vector3> p, int arm, Vector3 device)
+        {
+            float length = Vector3.Distance(p[arm], p[arm + 1]) + Vector3.Distance(p[arm + 1], p[arm + 2]);
+            return Vector3.Distance(p[arm], device) <= length * (1 + 1e-5f);
+        }
+
+        void AddGround(ReadOnlySpan<Vector3> predicted, ReadOnlySpan<Vector3> truth)
+        {
+            if (m_JointCount != CanonicalSkeleton.JointCount) return;
+            float depth = 0, truthDepth = 0;
+            for (int i = 0; i < s_FootJoints.Length; i++)
+            {
+                int j = s_FootJoints[i];
+                float standing = m_Floor + m_StandingHeights[i];
+                depth = Math.Max(depth, standing - predicted[j].Y);
+                truthDepth = Math.Max(truthDepth, standing - truth[j].Y);
+                if (m_HistoryCount == 0) continue;
+                var truthStep = truth[j] - m_TruthHistory[2][j];
+                if (truth[j].Y - standing >= ContactHeight || truthStep.Length() * m_FrameRate >= ContactSpeed) continue;
+                var step = predicted[j] - m_PredictedHistory[2][j];
+                m_SkateSum += Math.Sqrt(step.X * step.X + step.Z * step.Z) * m_FrameRate;
+                m_SkateTruthSum += Math.Sqrt(truthStep.X * truthStep.X + truthStep.Z * truthStep.Z) * m_FrameRate;
+                m_ContactSamples++;
+            }
+            m_PenetrationSum += depth;
+            m_PenetrationTruthSum += truthDepth;
+            if (depth > PenetrationTolerance) m_PenetratingFrames++;
+            if (truthDepth > PenetrationTolerance) m_PenetratingTruthFrames++;
+        }
 
         void AddJerk(ReadOnlySpan<Vector3> predicted, ReadOnlySpan<Vector3> truth)
         {
@@ -131,6 +218,20 @@ namespace TemporalIK.Core.Evaluation
             s.MeanGeodesicErrorDeg = rotG / m_JointCount;
             s.JitterPredicted = m_JerkSamples == 0 ? 0 : m_PredictedJerkSum / m_JerkSamples;
             s.JitterTruth = m_JerkSamples == 0 ? 0 : m_TruthJerkSum / m_JerkSamples;
+            for (int d = 0; d < 3; d++)
+            {
+                long r = m_ReachableFrames[d];
+                s.ReachableFraction[d] = m_Frames == 0 ? 0 : (double)r / m_Frames;
+                s.ReachableDeviceDistanceCm[d] = r == 0 ? 0 : 100 * m_ReachableSum[d] / r;
+                s.PinnedFraction[d] = r == 0 ? 0 : (double)m_PinnedFrames[d] / r;
+            }
+            s.ContactFraction = m_Frames == 0 ? 0 : (double)m_ContactSamples / (m_Frames * s_FootJoints.Length);
+            s.FootSkatingCmPerS = m_ContactSamples == 0 ? 0 : 100 * m_SkateSum / m_ContactSamples;
+            s.FootSkatingTruthCmPerS = m_ContactSamples == 0 ? 0 : 100 * m_SkateTruthSum / m_ContactSamples;
+            s.FloorPenetrationCm = 100 * m_PenetrationSum / n;
+            s.FloorPenetrationTruthCm = 100 * m_PenetrationTruthSum / n;
+            s.PenetratingFrameFraction = m_PenetratingFrames / n;
+            s.PenetratingFrameFractionTruth = m_PenetratingTruthFrames / n;
             return s;
         }
     }

@@ -1,0 +1,156 @@
+using System;
+
+namespace TemporalIK.Core.PostProcessing
+{
+    /// <summary>
+    /// Settings of a <see cref="PoseProcessor"/>: which stages run, and their parameters. A plain serializable value
+    /// (Unity can show it in an inspector); <see cref="Validate"/> says which field is out of range.
+    /// Lengths in metres, speeds in m/s, times in seconds.
+    /// </summary>
+    [Serializable]
+    public struct PoseProcessorSettings
+    {
+        /// <summary>Stage 1: One Euro smoothing of the network's pose, in the frame that follows the headset.</summary>
+        public bool Smoothing;
+
+        /// <summary>Stage 2: head and neck aligned to the headset (the Head joint on its calibrated pose).</summary>
+        public bool PinHead;
+
+        /// <summary>Stage 2: each hand joint on its controller by two-bone IK (elbow towards the network's elbow).</summary>
+        public bool PinHands;
+
+        /// <summary>Stage 3: foot contacts detected and locked, feet kept above the floor, smooth release.</summary>
+        public bool Grounding;
+
+        /// <summary>Whole body, or upper body only (seated: no grounding, legs left to the app).</summary>
+        public BodyMode BodyMode;
+
+        /// <summary>Blend of the whole chain's result over its input, 0 (off) to 1 (full). Default 1.</summary>
+        public float Weight;
+
+        /// <summary>Smoothing: cut-off of the joint rotations when still, Hz (lower: smoother, more lag).</summary>
+        public float SmoothingMinCutoff;
+
+        /// <summary>Smoothing: how fast the rotations' cut-off rises with angular speed, Hz per rad/s.</summary>
+        public float SmoothingBeta;
+
+        /// <summary>Smoothing: cut-off of the hips position (relative to the headset) when still, Hz.</summary>
+        public float RootMinCutoff;
+
+        /// <summary>Smoothing: how fast the hips position's cut-off rises with its speed, Hz per m/s.</summary>
+        public float RootBeta;
+
+        /// <summary>Pinning: how far the head and hands move from the network's pose to the devices, 0 to 1. Default 1.</summary>
+        public float PinWeight;
+
+        /// <summary>Pinning: share of the head's rotation correction the neck takes (the head takes the rest), 0 to 1.</summary>
+        public float NeckShare;
+
+        /// <summary>
+        /// Pinning: share of the head's position correction taken by bending the spine (Spine, Spine1) before the whole
+        /// body is moved by what is left, 0 to 1. 0 keeps the network's posture and moves the body.
+        /// </summary>
+        public float SpineShare;
+
+        /// <summary>Pinning: seconds over which a device's pin fades out when it loses tracking, and back in.</summary>
+        public float TrackingFadeSeconds;
+
+        /// <summary>Grounding: height of the floor, metres (0 in floor-level tracking space).</summary>
+        public float FloorHeight;
+
+        /// <summary>Grounding: a foot can touch down when its ankle is at most this far above its standing height.</summary>
+        public float ContactHeight;
+
+        /// <summary>Grounding: a foot can touch down when its ankle moves slower than this over the floor, m/s.</summary>
+        public float ContactSpeed;
+
+        /// <summary>
+        /// Grounding: a locked foot is released when the network's foot is higher than <see cref="ContactHeight"/> or
+        /// faster than <see cref="ContactSpeed"/> times this factor (hysteresis, 1 or more).
+        /// </summary>
+        public float ReleaseFactor;
+
+        /// <summary>Grounding: a locked foot is released when the network's foot has drifted this far from it over the floor.</summary>
+        public float MaxLockDistance;
+
+        /// <summary>Grounding: seconds over which a released foot blends from its lock back to the network's foot.</summary>
+        public float ReleaseSeconds;
+
+        /// <summary>The defaults: every stage on, whole body, parameters measured on the validation mocap (post-processing.md).</summary>
+        public static PoseProcessorSettings Default => new PoseProcessorSettings
+        {
+            Smoothing = true,
+            PinHead = true,
+            PinHands = true,
+            Grounding = true,
+            BodyMode = BodyMode.FullBody,
+            Weight = 1f,
+            SmoothingMinCutoff = 1.5f,
+            SmoothingBeta = 0.5f,
+            RootMinCutoff = 1.5f,
+            RootBeta = 2f,
+            PinWeight = 1f,
+            NeckShare = 0.4f,
+            SpineShare = 0.5f,
+            TrackingFadeSeconds = 0.25f,
+            FloorHeight = 0f,
+            ContactHeight = 0.05f,
+            ContactSpeed = 0.4f,
+            ReleaseFactor = 1.5f,
+            MaxLockDistance = 0.15f,
+            ReleaseSeconds = 0.2f,
+        };
+
+        /// <summary>The defaults with every stage off (the chain passes poses through).</summary>
+        public static PoseProcessorSettings None
+        {
+            get
+            {
+                var s = Default;
+                s.Smoothing = s.PinHead = s.PinHands = s.Grounding = false;
+                return s;
+            }
+        }
+
+        /// <summary>Whether any stage is on.</summary>
+        public bool AnyStage => Smoothing || PinHead || PinHands || (Grounding && BodyMode == BodyMode.FullBody);
+
+        /// <summary>Throws <see cref="ArgumentOutOfRangeException"/> naming the first field out of range.</summary>
+        public void Validate()
+        {
+            Fraction(Weight, nameof(Weight));
+            Positive(SmoothingMinCutoff, nameof(SmoothingMinCutoff));
+            NotNegative(SmoothingBeta, nameof(SmoothingBeta));
+            Positive(RootMinCutoff, nameof(RootMinCutoff));
+            NotNegative(RootBeta, nameof(RootBeta));
+            Fraction(PinWeight, nameof(PinWeight));
+            Fraction(NeckShare, nameof(NeckShare));
+            Fraction(SpineShare, nameof(SpineShare));
+            NotNegative(TrackingFadeSeconds, nameof(TrackingFadeSeconds));
+            if (!float.IsFinite(FloorHeight)) throw new ArgumentOutOfRangeException(nameof(FloorHeight), FloorHeight, "must be finite");
+            Positive(ContactHeight, nameof(ContactHeight));
+            Positive(ContactSpeed, nameof(ContactSpeed));
+            if (!(ReleaseFactor >= 1) || float.IsInfinity(ReleaseFactor))
+                throw new ArgumentOutOfRangeException(nameof(ReleaseFactor), ReleaseFactor, "must be 1 or more (release above the touch-down thresholds)");
+            Positive(MaxLockDistance, nameof(MaxLockDistance));
+            NotNegative(ReleaseSeconds, nameof(ReleaseSeconds));
+            if (BodyMode != BodyMode.FullBody && BodyMode != BodyMode.UpperBody)
+                throw new ArgumentOutOfRangeException(nameof(BodyMode), BodyMode, "must be FullBody or UpperBody");
+        }
+
+        static void Fraction(float value, string name)
+        {
+            if (!(value >= 0 && value <= 1)) throw new ArgumentOutOfRangeException(name, value, "must be between 0 and 1");
+        }
+
+        static void Positive(float value, string name)
+        {
+            if (!(value > 0) || float.IsInfinity(value)) throw new ArgumentOutOfRangeException(name, value, "must be positive and finite");
+        }
+
+        static void NotNegative(float value, string name)
+        {
+            if (!(value >= 0) || float.IsInfinity(value)) throw new ArgumentOutOfRangeException(name, value, "must be finite and not negative");
+        }
+    }
+}
