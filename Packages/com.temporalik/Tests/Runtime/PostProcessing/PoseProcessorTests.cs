@@ -323,10 +323,7 @@ namespace TemporalIK.Tests.PostProcessing
                     processor.Process(pose, frames[i % frames.Length], Dt);
                 }
             }
-            Run(100);
-            long before = GC.GetAllocatedBytesForCurrentThread();
-            Run(1000);
-            Assert.That(GC.GetAllocatedBytesForCurrentThread() - before, Is.EqualTo(0));
+            Assert.That(Allocations.Of(() => Run(1000), warmUp: () => Run(100)), Is.EqualTo(0));
         }
 
         [Test]
