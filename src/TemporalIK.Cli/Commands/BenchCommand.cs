@@ -21,7 +21,7 @@ namespace TemporalIK.Cli.Commands
     /// path beside the common <c>InferenceSession.Run</c> + <c>NamedOnnxValue</c> path in the same run, bytes
     /// allocated per step, and offline throughput of the whole-sequence path. Single thread, as in a game.
     /// </summary>
-    public static class BenchCommand
+    public static partial class BenchCommand
     {
         const string ModelsFolder = "Packages/com.temporalik/Runtime/Models";
         const string FixtureModel = "Packages/com.temporalik/Tests/Runtime/Fixtures/head-aligned-2x8.onnx";
@@ -32,11 +32,17 @@ namespace TemporalIK.Cli.Commands
             var steps = new Option<int>("--steps") { Description = "Steps per measured loop", DefaultValueFactory = _ => 100_000 };
             var offline = new Option<int>("--offline-ticks") { Description = "Ticks of the offline recording (one hour at 50 Hz: 180,000)", DefaultValueFactory = _ => 180_000 };
             var json = new Option<bool>("--json") { Description = "Print the figures as JSON" };
+            var avatars = new Option<string>("--avatars") { Description = "Measure many avatars instead: a list of counts such as 1,8,32,128; each batched in one call per tick beside the same avatars stepped one call each" };
+            var avatarTicks = new Option<int>("--avatar-ticks") { Description = "Ticks per figure with --avatars", DefaultValueFactory = _ => 2000 };
+            var warmUpData = new Option<string>("--warmup-data") { Description = "With --avatars: a folder of .bvh takes for the warm-up figure (default: ../shared/data/cmu-val beside the repository, else a synthetic walk)" };
             var cmd = new Command("bench", "Measure per-step latency, allocations, full-frame cost and offline throughput of the runtime.");
             cmd.Options.Add(model);
             cmd.Options.Add(steps);
             cmd.Options.Add(offline);
             cmd.Options.Add(json);
+            cmd.Options.Add(avatars);
+            cmd.Options.Add(avatarTicks);
+            cmd.Options.Add(warmUpData);
             cmd.SetAction(parse =>
             {
                 string path = parse.GetValue(model) ?? DefaultModel();
@@ -47,6 +53,8 @@ namespace TemporalIK.Cli.Commands
                         : $"model '{path}' does not exist");
                     return 2;
                 }
+                if (parse.GetValue(avatars) is string counts)
+                    return Crowd(path, counts, parse.GetValue(avatarTicks), parse.GetValue(warmUpData), parse.GetValue(json));
                 Result result;
                 try
                 {
@@ -64,6 +72,35 @@ namespace TemporalIK.Cli.Commands
                 return 0;
             });
             return cmd;
+        }
+
+        static int Crowd(string path, string counts, int ticks, string warmUpData, bool json)
+        {
+            int[] avatars;
+            try
+            {
+                avatars = ParseAvatars(counts);
+            }
+            catch (FormatException e)
+            {
+                Console.Error.WriteLine(e.Message);
+                return 2;
+            }
+            var root = RepoRoot();
+            warmUpData ??= root == null ? null : Path.Combine(root, "..", "shared", "data", "cmu-val");
+            CrowdResult result;
+            try
+            {
+                result = RunCrowd(path, avatars, Math.Max(100, ticks), warmUpData, !json);
+            }
+            catch (ModelException e)
+            {
+                Console.Error.WriteLine(e.Message);
+                return 1;
+            }
+            if (json) Console.WriteLine(JsonSerializer.Serialize(result, new JsonSerializerOptions { WriteIndented = true }));
+            else PrintCrowd(result);
+            return 0;
         }
 
         /// <summary>The figures of one run; medians of the per-step samples.</summary>

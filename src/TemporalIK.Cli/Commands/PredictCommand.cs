@@ -1,45 +1,110 @@
 using System;
+using System.Collections.Generic;
 using System.CommandLine;
 using System.IO;
+using System.Linq;
+using System.Text.Json.Nodes;
 using Spectre.Console;
 using TemporalIK.Core.Bvh;
+using TemporalIK.Core.Calibration;
 using TemporalIK.Core.Kinematics;
 using TemporalIK.Core.Tracking;
 using TemporalIK.Inference;
+using TemporalIK.Inference.Batching;
 
 namespace TemporalIK.Cli.Commands
 {
-    /// <summary><c>temporalik predict REC.csv -o OUT.bvh</c>: a full-body motion from a tracker recording.</summary>
+    /// <summary>
+    /// <c>temporalik predict REC.csv -o OUT.bvh</c>: a full-body motion from a tracker recording;
+    /// <c>temporalik predict A.csv B.csv ... -o DIR</c>: one BVH per recording, predicted together through one batched model call per tick.
+    /// </summary>
     public static class PredictCommand
     {
+        /// <summary>Most recordings stepped together; more wait for a free slot.</summary>
+        const int MaxBatch = 128;
+
         public static Command Create()
         {
-            var input = new Argument<FileInfo>("recording") { Description = "Tracker recording (CSV: time, head/left/right position and rotation in runtime space)." };
-            var output = new Option<FileInfo>("--out", "-o") { Description = "The BVH file to write.", Required = true };
+            var input = new Argument<FileInfo[]>("recording")
+            {
+                Description = "Tracker recording(s) (CSV: time, head/left/right position and rotation in runtime space). Several are predicted together, batched.",
+                Arity = ArgumentArity.OneOrMore,
+            };
+            var output = new Option<FileInfo>("--out", "-o") { Description = "The BVH file to write; with several recordings, the folder to write <recording name>.bvh into.", Required = true };
             var model = new Option<FileInfo>("--model") { Description = "The .onnx model (default: the shipped model)." };
-            var height = new Option<float?>("--height") { Description = "The wearer's standing head height in metres (default: the model's reference body)." };
+            var height = new Option<float?>("--height") { Description = "The wearer's standing head height in metres, for every recording (default: the model's reference body)." };
             var json = new Option<bool>("--json") { Description = "Print a JSON summary." };
-            var command = new Command("predict", "Predict a full-body BVH from a tracker recording with the model.") { input, output, model, height, json };
+            var command = new Command("predict", "Predict a full-body BVH from each tracker recording with the model (several recordings: batched, one BVH each).") { input, output, model, height, json };
             command.SetAction(parse =>
             {
                 var modelPath = parse.GetValue(model)?.FullName ?? PackageAssets.DefaultModel;
-                var recording = TrackerRecording.Read(parse.GetValue(input).FullName);
-                using var predictor = PosePredictor.Load(modelPath);
-                if (parse.GetValue(height) is float h) predictor.BodySize = h;
-                var motion = predictor.PredictRecording(recording);
+                var files = parse.GetValue(input);
                 var outPath = parse.GetValue(output).FullName;
-                Write(motion, outPath);
-                if (parse.GetValue(json))
-                    Console.WriteLine(new System.Text.Json.Nodes.JsonObject
-                    {
-                        ["model"] = modelPath, ["recording"] = parse.GetValue(input).FullName, ["output"] = outPath,
-                        ["frames"] = motion.FrameCount, ["frameRate"] = motion.FrameRate, ["bodySize"] = predictor.BodySize,
-                    }.ToJsonString());
-                else
-                    AnsiConsole.MarkupLineInterpolated($"wrote [bold]{outPath}[/]: {motion.FrameCount} frames at {motion.FrameRate:F0} Hz ({motion.Duration:F1} s) from {recording.Count} samples, body size {predictor.BodySize:F2} m");
-                return 0;
+                float? bodySize = parse.GetValue(height);
+                return files.Length == 1
+                    ? PredictOne(modelPath, files[0].FullName, outPath, bodySize, parse.GetValue(json))
+                    : PredictMany(modelPath, files.Select(f => f.FullName).ToArray(), outPath, bodySize, parse.GetValue(json));
             });
             return command;
+        }
+
+        static int PredictOne(string modelPath, string recordingPath, string outPath, float? bodySize, bool json)
+        {
+            var recording = TrackerRecording.Read(recordingPath);
+            using var predictor = PosePredictor.Load(modelPath);
+            if (bodySize is float h) predictor.BodySize = h;
+            var motion = predictor.PredictRecording(recording);
+            Write(motion, outPath);
+            if (json)
+                Console.WriteLine(new JsonObject
+                {
+                    ["model"] = modelPath, ["recording"] = recordingPath, ["output"] = outPath,
+                    ["frames"] = motion.FrameCount, ["frameRate"] = motion.FrameRate, ["bodySize"] = predictor.BodySize,
+                }.ToJsonString());
+            else
+                AnsiConsole.MarkupLineInterpolated($"wrote [bold]{outPath}[/]: {motion.FrameCount} frames at {motion.FrameRate:F0} Hz ({motion.Duration:F1} s) from {recording.Count} samples, body size {predictor.BodySize:F2} m");
+            return 0;
+        }
+
+        static int PredictMany(string modelPath, string[] recordingPaths, string outFolder, float? bodySize, bool json)
+        {
+            if (string.Equals(Path.GetExtension(outFolder), ".bvh", StringComparison.OrdinalIgnoreCase))
+            {
+                Console.Error.WriteLine($"{recordingPaths.Length} recordings write {recordingPaths.Length} BVH files: give a folder with -o, not {outFolder}");
+                return 2;
+            }
+            var outputs = recordingPaths.Select(p => Path.Combine(outFolder, Path.GetFileNameWithoutExtension(p) + ".bvh")).ToArray();
+            var clash = outputs.GroupBy(o => o, StringComparer.OrdinalIgnoreCase).FirstOrDefault(g => g.Count() > 1);
+            if (clash != null)
+            {
+                var names = recordingPaths.Where((p, i) => string.Equals(outputs[i], clash.Key, StringComparison.OrdinalIgnoreCase));
+                Console.Error.WriteLine($"these recordings would all write {clash.Key}; give them different file names: {string.Join(", ", names)}");
+                return 2;
+            }
+            var recordings = recordingPaths.Select(TrackerRecording.Read).ToArray();
+            var calibration = bodySize is float h ? BodyCalibration.Uncalibrated(h) : null;
+            using var batch = BatchPosePredictor.Load(modelPath, Math.Min(recordings.Length, MaxBatch), AvatarSettings.Raw);
+            var motions = batch.PredictRecordings(recordings.Select(r => (IReadOnlyList<TrackerFrame>)r.Frames).ToArray(),
+                recordings.Select(_ => calibration).ToArray());
+            Directory.CreateDirectory(outFolder);
+            var summary = new JsonArray();
+            for (int i = 0; i < motions.Length; i++)
+            {
+                Write(motions[i], outputs[i]);
+                float size = calibration?.Height ?? batch.Metadata.ReferenceBodySize;
+                summary.Add(new JsonObject
+                {
+                    ["recording"] = recordingPaths[i], ["output"] = outputs[i], ["frames"] = motions[i].FrameCount,
+                    ["frameRate"] = motions[i].FrameRate, ["bodySize"] = size,
+                });
+                if (!json)
+                    AnsiConsole.MarkupLineInterpolated($"wrote [bold]{outputs[i]}[/]: {motions[i].FrameCount} frames at {motions[i].FrameRate:F0} Hz ({motions[i].Duration:F1} s) from {recordings[i].Count} samples, body size {size:F2} m");
+            }
+            if (json)
+                Console.WriteLine(new JsonObject { ["model"] = modelPath, ["batch"] = batch.Capacity, ["recordings"] = summary }.ToJsonString());
+            else
+                AnsiConsole.MarkupLineInterpolated($"{motions.Length} recordings predicted together, up to {batch.Capacity} per model call");
+            return 0;
         }
 
         /// <summary>Writes a canonical motion as a right-handed, centimetre BVH (how most tools expect it).</summary>

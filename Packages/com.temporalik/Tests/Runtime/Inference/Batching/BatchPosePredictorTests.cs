@@ -238,10 +238,9 @@ namespace TemporalIK.Tests.Inference.Batching
                 for (int i = slots.Count - 2; i >= 0; i -= 2) batch.Leave(slots[i]);
                 slots.Clear();
             }
-            for (int round = 0; round < 3; round++) Cycle(round); // warm-up: every body size seen, every batch size run
-            long before = GC.GetAllocatedBytesForCurrentThread();
-            for (int round = 0; round < 5; round++) Cycle(round);
-            long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
+            long allocated = Allocations.Of(
+                () => { for (int round = 0; round < 5; round++) Cycle(round); },
+                warmUp: () => { for (int round = 0; round < 3; round++) Cycle(round); }); // every body size seen, every batch size run
             Assert.That(allocated, Is.EqualTo(0), "bytes allocated by 5 rounds of 16 joins, 640 ticks and 16 leaves");
         }
 

@@ -293,18 +293,20 @@ namespace TemporalIK.Tests.Inference.Networking
             var packets = Deliver(2000, i => (i * 7919 % 40) / 1000.0);
             Play(buffer, packets.GetRange(0, 100), 1);
             int next = 100;
-            long before = GC.GetAllocatedBytesForCurrentThread();
-            for (int k = 90; k < 30 * 90; k++)
+            long allocated = Allocations.Of(() =>
             {
-                double local = k / 90.0;
-                while (next < packets.Count && packets[next].Arrival <= local)
+                for (int k = 90; k < 30 * 90; k++)
                 {
-                    buffer.Add(packets[next].Sample, packets[next].Arrival);
-                    next++;
+                    double local = k / 90.0;
+                    while (next < packets.Count && packets[next].Arrival <= local)
+                    {
+                        buffer.Add(packets[next].Sample, packets[next].Arrival);
+                        next++;
+                    }
+                    buffer.Sample(local, out _);
                 }
-                buffer.Sample(local, out _);
-            }
-            Assert.That(GC.GetAllocatedBytesForCurrentThread() - before, Is.EqualTo(0));
+            }, warmUp: () => { });
+            Assert.That(allocated, Is.EqualTo(0));
         }
 
         [Test]
