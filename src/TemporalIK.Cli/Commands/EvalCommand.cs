@@ -32,16 +32,22 @@ namespace TemporalIK.Cli.Commands
                 Description = "Post-processing configurations to score beside the raw network, one row each (the network runs once): a comma-separated list of " +
                               PostProcessingConfigurations.Stages + ", stages joined by '+', e.g. none,smooth,pin,ground,all.",
             };
+            var postSet = new Option<string[]>("--post-set")
+            {
+                Description = "Override a post-processing setting for every --post row, as FIELD=VALUE (a PoseProcessorSettings field, e.g. ContactSpeed=0.8).",
+                AllowMultipleArgumentsPerToken = true,
+            };
             var command = new Command("eval", "Evaluate a model (and baselines) on folders of mocap, stepping tick by tick as at run time.")
             {
-                model, data, compare, meanPose, noBaselines, output, json, skeleton, post,
+                model, data, compare, meanPose, noBaselines, output, json, skeleton, post, postSet,
             };
             command.SetAction(parse =>
             {
                 var estimators = new List<IPoseEstimator>();
                 try
                 {
-                    var configurations = PostProcessingConfigurations.Parse(parse.GetValue(post), PoseProcessorSettings.Default);
+                    var configurations = PostProcessingConfigurations.Parse(parse.GetValue(post),
+                        PostProcessingConfigurations.Override(PoseProcessorSettings.Default, parse.GetValue(postSet)));
                     var main = new ModelEstimator("model", parse.GetValue(model).FullName);
                     estimators.Add(main);
                     foreach (var (name, settings) in configurations)

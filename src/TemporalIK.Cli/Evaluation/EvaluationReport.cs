@@ -135,6 +135,8 @@ namespace TemporalIK.Cli.Evaluation
                 ["jointPositionErrorCm"] = PerJoint(s.JointPositionErrorCm),
                 ["jointGeodesicErrorDeg"] = PerJoint(s.JointGeodesicErrorDeg),
                 ["jointEulerErrorDeg"] = PerJoint(s.JointEulerErrorDeg),
+                ["jointJitter"] = PerJoint(s.JointJitter),
+                ["jointJitterTruth"] = PerJoint(s.JointJitterTruth),
             };
         }
 

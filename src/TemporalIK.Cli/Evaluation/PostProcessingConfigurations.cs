@@ -14,6 +14,37 @@ namespace TemporalIK.Cli.Evaluation
         /// <summary>The stage names <see cref="Parse"/> accepts.</summary>
         public const string Stages = "none, smooth, pin, head, hands, ground, seated, all";
 
+        /// <summary>
+        /// <paramref name="settings"/> with FIELD=VALUE overrides applied (public fields of <see cref="PoseProcessorSettings"/>,
+        /// case-insensitive; numbers in invariant culture, booleans true/false, enums by name), validated.
+        /// </summary>
+        public static PoseProcessorSettings Override(PoseProcessorSettings settings, IEnumerable<string> assignments)
+        {
+            object boxed = settings;
+            foreach (var assignment in assignments ?? Array.Empty<string>())
+            {
+                int eq = assignment.IndexOf('=');
+                var field = eq <= 0 ? null : typeof(PoseProcessorSettings).GetField(assignment.Substring(0, eq).Trim(),
+                    System.Reflection.BindingFlags.Public | System.Reflection.BindingFlags.Instance | System.Reflection.BindingFlags.IgnoreCase);
+                if (field == null)
+                    throw new ArgumentException($"--post-set expects FIELD=VALUE with a field of PoseProcessorSettings, got '{assignment}'");
+                var text = assignment.Substring(eq + 1).Trim();
+                try
+                {
+                    object value = field.FieldType.IsEnum ? Enum.Parse(field.FieldType, text, true)
+                        : Convert.ChangeType(text, field.FieldType, System.Globalization.CultureInfo.InvariantCulture);
+                    field.SetValue(boxed, value);
+                }
+                catch (Exception e) when (e is FormatException || e is ArgumentException || e is InvalidCastException || e is OverflowException)
+                {
+                    throw new ArgumentException($"--post-set {assignment}: '{text}' is not a {field.FieldType.Name}");
+                }
+            }
+            var result = (PoseProcessorSettings)boxed;
+            result.Validate();
+            return result;
+        }
+
         /// <summary>One entry per configuration: its name as given, and its settings (null for <c>none</c>).</summary>
         public static List<(string name, PoseProcessorSettings? settings)> Parse(string list, PoseProcessorSettings defaults)
         {

@@ -11,7 +11,15 @@ namespace TemporalIK.Core.Evaluation
             JointPositionErrorCm = new double[jointCount];
             JointGeodesicErrorDeg = new double[jointCount];
             JointEulerErrorDeg = new double[jointCount];
+            JointJitter = new double[jointCount];
+            JointJitterTruth = new double[jointCount];
         }
+
+        /// <summary>Mean jerk magnitude of each predicted joint, m/s³.</summary>
+        public double[] JointJitter { get; }
+
+        /// <summary>Mean jerk magnitude of each true joint, m/s³.</summary>
+        public double[] JointJitterTruth { get; }
 
         public long FrameCount { get; set; }
 

@@ -40,7 +40,7 @@ namespace TemporalIK.Core.Evaluation
 
         readonly int m_JointCount;
         readonly double m_FrameRate;
-        readonly double[] m_EulerSum, m_GeodesicSum, m_PositionSum;
+        readonly double[] m_EulerSum, m_GeodesicSum, m_PositionSum, m_JointJerkSum, m_JointTruthJerkSum;
         readonly double[] m_DeviceSum = new double[3];
         double m_HipSum;
         long m_Frames;
@@ -73,6 +73,8 @@ namespace TemporalIK.Core.Evaluation
             m_EulerSum = new double[jointCount];
             m_GeodesicSum = new double[jointCount];
             m_PositionSum = new double[jointCount];
+            m_JointJerkSum = new double[jointCount];
+            m_JointTruthJerkSum = new double[jointCount];
             for (int i = 0; i < 3; i++)
             {
                 m_PredictedHistory[i] = new Vector3[jointCount];
@@ -172,8 +174,11 @@ namespace TemporalIK.Core.Evaluation
                 double scale = m_FrameRate * m_FrameRate * m_FrameRate;
                 for (int j = 0; j < m_JointCount; j++)
                 {
-                    m_PredictedJerkSum += Jerk(predicted[j], m_PredictedHistory, j) * scale;
-                    m_TruthJerkSum += Jerk(truth[j], m_TruthHistory, j) * scale;
+                    double p = Jerk(predicted[j], m_PredictedHistory, j) * scale, t = Jerk(truth[j], m_TruthHistory, j) * scale;
+                    m_PredictedJerkSum += p;
+                    m_TruthJerkSum += t;
+                    m_JointJerkSum[j] += p;
+                    m_JointTruthJerkSum[j] += t;
                 }
                 m_JerkSamples += m_JointCount;
             }
@@ -218,6 +223,12 @@ namespace TemporalIK.Core.Evaluation
             s.MeanGeodesicErrorDeg = rotG / m_JointCount;
             s.JitterPredicted = m_JerkSamples == 0 ? 0 : m_PredictedJerkSum / m_JerkSamples;
             s.JitterTruth = m_JerkSamples == 0 ? 0 : m_TruthJerkSum / m_JerkSamples;
+            long jerkFrames = m_JerkSamples / Math.Max(1, m_JointCount);
+            for (int j = 0; j < m_JointCount; j++)
+            {
+                s.JointJitter[j] = jerkFrames == 0 ? 0 : m_JointJerkSum[j] / jerkFrames;
+                s.JointJitterTruth[j] = jerkFrames == 0 ? 0 : m_JointTruthJerkSum[j] / jerkFrames;
+            }
             for (int d = 0; d < 3; d++)
             {
                 long r = m_ReachableFrames[d];

@@ -5,17 +5,20 @@ namespace TemporalIK.Core.PostProcessing
     /// <summary>What the grounding stage knows about one foot after the last pose.</summary>
     public struct FootContact
     {
-        /// <summary>Whether the foot is locked to the floor.</summary>
+        /// <summary>Whether the foot is in contact (locked, or blending into its lock).</summary>
         public bool InContact;
 
-        /// <summary>Where the ankle is locked (world), while <see cref="InContact"/>.</summary>
+        /// <summary>How much the lock holds the foot, 0 (the network's foot) to 1 (locked); eases in and out.</summary>
+        public float Weight;
+
+        /// <summary>The linear ramp behind <see cref="Weight"/> (its smoothstep).</summary>
+        public float Ramp;
+
+        /// <summary>Where the ankle is locked (world).</summary>
         public Vector3 Lock;
 
-        /// <summary>Seconds of the release blend still to go (0 when not releasing).</summary>
-        public float ReleaseRemaining;
-
-        /// <summary>Ankle offset from the network's at the release, faded out over the release.</summary>
-        public Vector3 ReleaseOffset;
+        /// <summary>The foot's global rotation while locked (its rotation at touch-down).</summary>
+        public Quaternion LockRotation;
 
         /// <summary>The ankle of the previous pose as it came into the stage, for its speed.</summary>
         public Vector3 PreviousAnkle;

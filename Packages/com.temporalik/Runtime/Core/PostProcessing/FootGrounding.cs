@@ -7,13 +7,22 @@ namespace TemporalIK.Core.PostProcessing
 {
     /// <summary>
     /// Stage 3: feet on the floor. A foot touches down when its ankle is near its standing height and slow over the
-    /// floor; its ankle is then locked where it touched (on the floor) by two-bone IK on the leg (the network's knee as
-    /// the pole, the foot's global rotation kept) until the network lifts it, speeds it up or drifts away; the release
-    /// blends back to the network's foot. Ankles never go below their standing height and toes never below the floor.
+    /// floor; it is then locked where it was shown (settling onto the floor) with the rotation it had, until the network
+    /// lifts it, speeds it up or drifts away. The lock's weight eases in at touch-down and out at the release
+    /// (smoothstep over <see cref="PoseProcessorSettings.ReleaseSeconds"/>), so the foot's speed never jumps. The leg
+    /// reaches the shown ankle by two-bone IK (the network's knee as the pole, a soft limit of reach). Ankles never go
+    /// more than a centimetre below their standing height (a soft clamp) and toes never below the floor.
     /// </summary>
     internal sealed class FootGrounding
     {
         const int k_Joints = CanonicalSkeleton.JointCount;
+
+        // Soft limit of the legs' reach (metres), so a lock the hips have nearly outrun does not snap the knee.
+        const float k_LegSoftness = 0.02f;
+
+        // The floor clamp: an ankle below its standing height is eased to at most this much below it (metres), with no
+        // kink in its path (a hard clamp makes a jerk spike at every touch of the floor).
+        const float k_FloorSoftness = 0.01f;
 
         readonly FootContact[] m_Feet = new FootContact[2];
         readonly Vector3[] m_RestPositions = new Vector3[k_Joints];
@@ -35,9 +44,8 @@ namespace TemporalIK.Core.PostProcessing
         public void Apply(CanonicalPose pose, in PoseProcessorSettings settings, float deltaTime)
         {
             if (!ReferenceEquals(pose.Skeleton, m_Skeleton)) Bind(pose.Skeleton);
-            var hips = pose.GlobalRotations[CanonicalSkeleton.Hips];
             // Knees bend forward, in the hips' frame.
-            var hint = Vector3.Transform(Vector3.UnitZ, hips);
+            var hint = Vector3.Transform(Vector3.UnitZ, pose.GlobalRotations[CanonicalSkeleton.Hips]);
             Foot(pose, 0, CanonicalSkeleton.LeftUpLeg, settings, deltaTime, hint);
             Foot(pose, 1, CanonicalSkeleton.RightUpLeg, settings, deltaTime, hint);
         }
@@ -48,6 +56,7 @@ namespace TemporalIK.Core.PostProcessing
             ref var state = ref m_Feet[side];
             var positions = pose.GlobalPositions;
             var ankle = positions[foot];
+            var footRotation = pose.GlobalRotations[foot];
             float standing = s.FloorHeight + m_AnkleHeight[side];
             float height = ankle.Y - standing;
             float speed = 0;
@@ -62,40 +71,37 @@ namespace TemporalIK.Core.PostProcessing
             if (state.InContact)
             {
                 var drift = ankle - state.Lock;
-                bool release = height > s.ContactHeight * s.ReleaseFactor || speed > s.ContactSpeed * s.ReleaseFactor ||
-                               drift.X * drift.X + drift.Z * drift.Z > s.MaxLockDistance * s.MaxLockDistance;
-                if (release)
-                {
-                    state.InContact = false;
-                    state.ReleaseOffset = state.Lock - ankle;
-                    state.ReleaseRemaining = s.ReleaseSeconds;
-                }
+                state.InContact = !(height > s.ContactHeight * s.ReleaseFactor || speed > s.ContactSpeed * s.ReleaseFactor ||
+                                    drift.X * drift.X + drift.Z * drift.Z > s.MaxLockDistance * s.MaxLockDistance);
             }
             else if (height < s.ContactHeight && speed < s.ContactSpeed)
             {
-                // Touch down where the foot is shown now (mid-release too), on the floor.
-                var shown = ankle + ReleaseBlend(state, s.ReleaseSeconds) * state.ReleaseOffset;
+                // Touch down where the foot is shown now (it may still be easing out of an earlier lock), turned as shown.
+                state.Lock = Vector3.Lerp(ankle, state.Lock, state.Weight);
+                state.LockRotation = QuaternionMath.Slerp(footRotation, state.LockRotation, state.Weight);
                 state.InContact = true;
-                state.Lock = new Vector3(shown.X, standing, shown.Z);
-                state.ReleaseRemaining = 0;
             }
 
-            Vector3 goal;
-            if (state.InContact) goal = state.Lock;
-            else if (state.ReleaseRemaining > 0)
+            // Ease the lock's weight in or out, and settle the lock onto the floor.
+            float ramp = s.ReleaseSeconds > 0 && dt > 0 ? dt / s.ReleaseSeconds : 1;
+            state.Ramp = state.InContact ? Math.Min(1, state.Ramp + ramp) : Math.Max(0, state.Ramp - ramp);
+            state.Weight = state.Ramp * state.Ramp * (3 - 2 * state.Ramp);
+            if (state.InContact && dt > 0)
+                state.Lock.Y += LowPass.Alpha(1 / Math.Max(1e-3f, s.ReleaseSeconds), dt) * (Math.Max(standing, Math.Min(state.Lock.Y, ankle.Y)) - state.Lock.Y);
+
+            var goal = ankle;
+            var goalRotation = footRotation;
+            if (state.Weight > 0)
             {
-                goal = ankle + ReleaseBlend(state, s.ReleaseSeconds) * state.ReleaseOffset;
-                state.ReleaseRemaining = Math.Max(0, state.ReleaseRemaining - dt);
+                goal = Vector3.Lerp(ankle, state.Lock, state.Weight);
+                goalRotation = QuaternionMath.Slerp(footRotation, state.LockRotation, state.Weight);
             }
-            else goal = ankle;
-            if (goal.Y < standing) goal.Y = standing;
+            float clearance = goal.Y - standing;
+            if (clearance < 0) goal.Y = standing - k_FloorSoftness * (1 - MathF.Exp(clearance / k_FloorSoftness));
 
             if (Vector3.DistanceSquared(goal, ankle) > 1e-12f)
-            {
-                var footRotation = pose.GlobalRotations[foot];
-                TwoBoneIK.Solve(pose, upLeg, leg, foot, goal, hint);
-                PoseEdit.SetGlobalRotation(pose, foot, footRotation);
-            }
+                TwoBoneIK.Solve(pose, upLeg, leg, foot, goal, hint, k_LegSoftness);
+            PoseEdit.SetGlobalRotation(pose, foot, goalRotation);
 
             // Toes above the floor: pitch the foot about the ankle.
             float toeFloor = s.FloorHeight + m_ToeHeight[side];
@@ -112,14 +118,6 @@ namespace TemporalIK.Core.PostProcessing
                     PoseEdit.Rotate(pose, foot, QuaternionMath.FromTo(toeOffset, lifted));
                 }
             }
-        }
-
-        // 1 at the start of a release, easing to 0 at its end (smoothstep).
-        static float ReleaseBlend(in FootContact state, float releaseSeconds)
-        {
-            if (!(state.ReleaseRemaining > 0) || !(releaseSeconds > 0)) return 0;
-            float t = Math.Min(1, state.ReleaseRemaining / releaseSeconds);
-            return t * t * (3 - 2 * t);
         }
 
         void Bind(Skeleton skeleton)

@@ -5,26 +5,27 @@ using TemporalIK.Core.Kinematics;
 namespace TemporalIK.Core.PostProcessing
 {
     /// <summary>
-    /// Stage 2a: the Head joint onto the headset's calibrated pose. Position: a share of the correction bends the
-    /// spine towards it, the rest moves the whole body. Rotation: the neck turns by a share of the correction, the head
-    /// takes the rest, so its global rotation ends on the headset's.
+    /// Stage 2a: the Head joint onto the headset's calibrated pose. Rotation: the neck turns by a share of the
+    /// correction, the head takes the rest, so its global rotation ends on the headset's. Position: the correction is
+    /// split by frequency. Its slow part (low-passed) moves the whole body, less the share the spine takes; the spine
+    /// (Spine, Spine1) bends towards the headset by what is left, which is mostly the network's frame-to-frame noise;
+    /// whatever the bend cannot reach moves the body, so the head always ends on the headset. Moving the body by the
+    /// raw correction would pass the network's noise to every joint.
     /// </summary>
-    internal static class HeadAlignment
+    internal sealed class HeadAlignment
     {
         const int k_Head = CanonicalSkeleton.Head, k_Neck = CanonicalSkeleton.Neck;
 
-        public static void Apply(CanonicalPose pose, Vector3 targetPosition, Quaternion targetRotation, float weight, float spineShare, float neckShare)
+        Vector3 m_Correction;
+        bool m_HasCorrection;
+
+        public void Reset() => m_HasCorrection = false;
+
+        public void Apply(CanonicalPose pose, Vector3 targetPosition, Quaternion targetRotation, float weight, float spineShare, float neckShare,
+            float followCutoff, float deltaTime)
         {
             if (!(weight > 0)) return;
             var positions = pose.GlobalPositions;
-            var goalPosition = Vector3.Lerp(positions[k_Head], targetPosition, weight);
-
-            // Bend the spine: Spine takes half of its aim, Spine1 all of what remains from it, each scaled by the share.
-            if (spineShare > 0)
-            {
-                Bend(pose, CanonicalSkeleton.Spine, goalPosition, 0.5f * spineShare);
-                Bend(pose, CanonicalSkeleton.Spine1, goalPosition, spineShare);
-            }
 
             var head = pose.GlobalRotations[k_Head];
             var goalRotation = QuaternionMath.Slerp(head, targetRotation, weight);
@@ -35,7 +36,17 @@ namespace TemporalIK.Core.PostProcessing
             }
             PoseEdit.SetGlobalRotation(pose, k_Head, goalRotation);
 
-            PoseEdit.Translate(pose, goalPosition - positions[k_Head]);
+            var goal = Vector3.Lerp(positions[k_Head], targetPosition, weight);
+            var error = goal - positions[k_Head];
+            if (!m_HasCorrection || !(deltaTime > 0)) m_Correction = error;
+            else m_Correction += LowPass.Alpha(followCutoff, deltaTime) * (error - m_Correction);
+            m_HasCorrection = true;
+
+            PoseEdit.Translate(pose, (1 - spineShare) * m_Correction);
+            Bend(pose, CanonicalSkeleton.Spine, goal, 0.5f);
+            Bend(pose, CanonicalSkeleton.Spine1, goal, 1f);
+            PoseEdit.SetGlobalRotation(pose, k_Head, goalRotation);
+            PoseEdit.Translate(pose, goal - positions[k_Head]);
         }
 
         static void Bend(CanonicalPose pose, int joint, Vector3 goal, float share)

@@ -26,6 +26,7 @@ namespace TemporalIK.Core.PostProcessing
 
         readonly PoseSmoothing m_Smoothing = new PoseSmoothing();
         readonly FootGrounding m_Grounding = new FootGrounding();
+        readonly HeadAlignment m_Head = new HeadAlignment();
         readonly Quaternion[] m_InputRotations = new Quaternion[k_Joints];
         readonly Vector3[] m_TargetPositions = new Vector3[3];
         readonly Quaternion[] m_TargetRotations = new Quaternion[3];
@@ -90,6 +91,7 @@ namespace TemporalIK.Core.PostProcessing
         {
             m_Smoothing.Reset();
             m_Grounding.Reset();
+            m_Head.Reset();
             for (int d = 0; d < 3; d++)
             {
                 m_HasTarget[d] = false;
@@ -128,7 +130,7 @@ namespace TemporalIK.Core.PostProcessing
             if (s.PinHead && m_HasTarget[0])
             {
                 float w = s.PinWeight * m_PinWeights[0];
-                HeadAlignment.Apply(pose, m_TargetPositions[0], m_TargetRotations[0], w, upperBody ? 1f : s.SpineShare, s.NeckShare);
+                m_Head.Apply(pose, m_TargetPositions[0], m_TargetRotations[0], w, upperBody ? 1f : s.SpineShare, s.NeckShare, s.BodyFollowCutoff, deltaTime);
                 m_Reached[0] = w >= 1;
             }
             if (s.PinHands)
@@ -138,7 +140,7 @@ namespace TemporalIK.Core.PostProcessing
                     if (!m_HasTarget[d]) continue;
                     float w = s.PinWeight * m_PinWeights[d];
                     int arm = d == 1 ? CanonicalSkeleton.LeftArm : CanonicalSkeleton.RightArm;
-                    m_Reached[d] = HandPinning.Apply(pose, arm, m_TargetPositions[d], m_TargetRotations[d], w) && w >= 1;
+                    m_Reached[d] = HandPinning.Apply(pose, arm, m_TargetPositions[d], m_TargetRotations[d], w, s.ShoulderAssistDegrees, s.ArmSoftness) && w >= 1;
                 }
             }
             // Upper body only: the legs are the app's, left as they came, hanging from wherever the hips went.

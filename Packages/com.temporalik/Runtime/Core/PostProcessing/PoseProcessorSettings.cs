@@ -47,10 +47,26 @@ namespace TemporalIK.Core.PostProcessing
         public float NeckShare;
 
         /// <summary>
-        /// Pinning: share of the head's position correction taken by bending the spine (Spine, Spine1) before the whole
-        /// body is moved by what is left, 0 to 1. 0 keeps the network's posture and moves the body.
+        /// Pinning: share of the head's slow position correction taken by bending the spine (Spine, Spine1) instead of
+        /// moving the whole body, 0 to 1 (the fast part is always the spine's). 0 keeps the network's posture.
         /// </summary>
         public float SpineShare;
+
+        /// <summary>
+        /// Pinning: cut-off (Hz) of the low-pass filter through which the whole body follows the head's position
+        /// correction; the spine bends by the faster rest (the network's frame-to-frame noise), so that noise does not
+        /// shake the whole body. Higher: the body follows the headset more directly.
+        /// </summary>
+        public float BodyFollowCutoff;
+
+        /// <summary>Pinning: the most the shoulder (clavicle) turns towards a controller near or past the arm's reach, degrees.</summary>
+        public float ShoulderAssistDegrees;
+
+        /// <summary>
+        /// Pinning: soft limit of the arm's reach, metres: over this last stretch before the arm is straight, the hand
+        /// eases towards full extension (it may fall short by up to 0.37 × this), so the elbow does not snap. 0: exact.
+        /// </summary>
+        public float ArmSoftness;
 
         /// <summary>Pinning: seconds over which a device's pin fades out when it loses tracking, and back in.</summary>
         public float TrackingFadeSeconds;
@@ -91,7 +107,10 @@ namespace TemporalIK.Core.PostProcessing
             RootBeta = 2f,
             PinWeight = 1f,
             NeckShare = 0.4f,
-            SpineShare = 0.5f,
+            SpineShare = 0f,
+            BodyFollowCutoff = 1f,
+            ShoulderAssistDegrees = 20f,
+            ArmSoftness = 0.01f,
             TrackingFadeSeconds = 0.25f,
             FloorHeight = 0f,
             ContactHeight = 0.05f,
@@ -126,6 +145,10 @@ namespace TemporalIK.Core.PostProcessing
             Fraction(PinWeight, nameof(PinWeight));
             Fraction(NeckShare, nameof(NeckShare));
             Fraction(SpineShare, nameof(SpineShare));
+            Positive(BodyFollowCutoff, nameof(BodyFollowCutoff));
+            if (!(ShoulderAssistDegrees >= 0 && ShoulderAssistDegrees <= 90))
+                throw new ArgumentOutOfRangeException(nameof(ShoulderAssistDegrees), ShoulderAssistDegrees, "must be between 0 and 90 degrees");
+            NotNegative(ArmSoftness, nameof(ArmSoftness));
             NotNegative(TrackingFadeSeconds, nameof(TrackingFadeSeconds));
             if (!float.IsFinite(FloorHeight)) throw new ArgumentOutOfRangeException(nameof(FloorHeight), FloorHeight, "must be finite");
             Positive(ContactHeight, nameof(ContactHeight));

@@ -13,11 +13,13 @@ namespace TemporalIK.Core.PostProcessing
     public static class TwoBoneIK
     {
         /// <summary>
-        /// How far the bend plane leans on <c>hint</c>, as a fraction of the upper bone's length: the pose's own middle
-        /// joint decides as soon as it is further than this off the line from the upper joint to the goal (a bent limb),
-        /// the hint only for a nearly straight one, and the change between the two is continuous (no flip).
+        /// How far the bend plane leans on <c>hint</c>, as a fraction of the upper bone's length: the bend direction is
+        /// the pose's own middle joint's offset from the line from the upper joint to the goal plus the hint's at this
+        /// length, so a clearly bent limb bends where it was, a nearly straight one (whose offset is small and, from a
+        /// network, noisy) towards the hint, with no flip between the two. 0.5 measured best on the validation mocap
+        /// (elbow jitter and joint error, post-processing.md).
         /// </summary>
-        public const float HintInfluence = 0.05f;
+        public const float HintInfluence = 0.5f;
 
         /// <summary>
         /// Turns <paramref name="upper"/> and <paramref name="middle"/> so that <paramref name="end"/> reaches
@@ -33,7 +35,17 @@ namespace TemporalIK.Core.PostProcessing
         /// <param name="goal">Where the end joint should be, world space.</param>
         /// <param name="hint">A world direction the middle joint should bend towards when the limb is nearly straight.</param>
         /// <returns>Whether the goal was within reach (the end joint is on it).</returns>
-        public static bool Solve(CanonicalPose pose, int upper, int middle, int end, Vector3 goal, Vector3 hint)
+        public static bool Solve(CanonicalPose pose, int upper, int middle, int end, Vector3 goal, Vector3 hint) =>
+            Solve(pose, upper, middle, end, goal, hint, 0f);
+
+        /// <summary>
+        /// <see cref="Solve(CanonicalPose, int, int, int, Vector3, Vector3)"/> with a soft limit of reach: over the last
+        /// <paramref name="softness"/> metres before the limb is straight, the end joint eases towards full extension
+        /// instead of reaching it (it falls short of the goal by up to 0.37 × softness at full reach), so the middle joint
+        /// no longer snaps when the goal's distance wavers near the reach (its speed grows without bound there).
+        /// </summary>
+        /// <returns>Whether the goal was within reach (the end joint is on it, or within 0.37 × softness of it).</returns>
+        public static bool Solve(CanonicalPose pose, int upper, int middle, int end, Vector3 goal, Vector3 hint, float softness)
         {
             var parents = CanonicalSkeleton.Parents;
             if (parents[middle] != upper || parents[end] != middle)
@@ -49,6 +61,11 @@ namespace TemporalIK.Core.PostProcessing
             bool reached = d <= reach * (1 + 1e-5f);
             float fold = Math.Abs(l1 - l2) + 1e-4f * reach;
             float dc = Math.Min(Math.Max(d, fold), reach);
+            if (softness > 0 && d > reach - softness)
+            {
+                // Soft IK: reach - softness · exp(-(d - (reach - softness)) / softness), which meets d with slope 1.
+                dc = reach - softness * MathF.Exp(-(d - (reach - softness)) / softness);
+            }
             if (d < fold) reached = false;
 
             // Bend plane: the middle joint's offset from the line, nudged by the hint.

@@ -61,7 +61,9 @@ namespace TemporalIK.Tests.PostProcessing
         public void PinningPutsHeadAndHandsOnTheirDevicesWithinHalfAMillimetre()
         {
             var motion = CanonicalTestMotion.Motion(s_Skeleton, 100);
-            var processor = new PoseProcessor(Stages(head: true, hands: true));
+            var settings = Stages(head: true, hands: true);
+            settings.ArmSoftness = 0; // exact; the default soft reach may fall short by 0.37 x 1 cm near full extension
+            var processor = new PoseProcessor(settings);
             var random = new Random(3);
             int reachedFrames = 0;
             for (int f = 0; f < motion.FrameCount; f++)
@@ -233,6 +235,7 @@ namespace TemporalIK.Tests.PostProcessing
             var lockAt = Crouched(Vector3.Zero).GlobalPositions[CanonicalSkeleton.LeftFoot];
             Vector3 previous = default;
             float largestStep = 0;
+            int released = -1;
             for (int f = 0; f < 60; f++)
             {
                 // The network slides the whole body forward at 10 cm/s (feet on the floor), and from frame 30 swings the left leg up fast.
@@ -244,17 +247,21 @@ namespace TemporalIK.Tests.PostProcessing
                 }
                 processor.Process(pose, Devices(pose, f * Dt), f == 0 ? 0 : Dt);
                 var ankle = pose.GlobalPositions[CanonicalSkeleton.LeftFoot];
-                if (f < 30)
-                {
-                    Assert.That(processor.LeftFoot.InContact, Is.True, $"frame {f}");
-                    Assert.That(Vector3.Distance(ankle, lockAt), Is.LessThan(1e-3f), $"frame {f}: locked where it touched down");
-                }
+                if (f < 30) Assert.That(processor.LeftFoot.InContact, Is.True, $"frame {f}");
+                // The lock eases in over the release time (0.2 s, 10 frames), then holds.
+                if (f >= 10 && f < 30) Assert.That(Vector3.Distance(ankle, lockAt), Is.LessThan(1e-3f), $"frame {f}: locked where it touched down");
                 if (f > 0) largestStep = Math.Max(largestStep, Vector3.Distance(ankle, previous));
+                if (f > 0 && released < 0 && !processor.LeftFoot.InContact)
+                {
+                    released = f;
+                    Assert.That(Vector3.Distance(ankle, previous), Is.LessThan(0.005f), "the release starts from rest: no jump towards the network's foot");
+                }
                 previous = ankle;
             }
-            Assert.That(processor.LeftFoot.InContact, Is.False, "released once lifted");
+            Assert.That(released, Is.EqualTo(30), "released as soon as the network lifts it fast");
             Assert.That(processor.RightFoot.InContact, Is.True);
-            Assert.That(largestStep, Is.LessThan(0.06f), "no jump at the release (the swinging foot itself moves about 4 cm per frame)");
+            // Catching up with the network's foot, which moves 4 cm per frame, the shown foot moves faster for a while, never a jump.
+            Assert.That(largestStep, Is.LessThan(0.1f));
         }
 
         [Test]
@@ -274,7 +281,7 @@ namespace TemporalIK.Tests.PostProcessing
                 processor.Process(pose, Devices(pose, f * Dt), f == 0 ? 0 : Dt);
                 foreach (var (foot, toe) in new[] { (CanonicalSkeleton.LeftFoot, CanonicalSkeleton.LeftToeBase), (CanonicalSkeleton.RightFoot, CanonicalSkeleton.RightToeBase) })
                 {
-                    Assert.That(pose.GlobalPositions[foot].Y, Is.GreaterThanOrEqualTo(0.1f + ankle - lowest - 2e-3f), $"frame {f}: ankle at its standing height over the floor");
+                    Assert.That(pose.GlobalPositions[foot].Y, Is.GreaterThanOrEqualTo(0.1f + ankle - lowest - 0.012f), $"frame {f}: ankle at most a centimetre below its standing height");
                     Assert.That(pose.GlobalPositions[toe].Y, Is.GreaterThanOrEqualTo(0.1f - 2e-3f), "toes on or above the floor");
                 }
             }

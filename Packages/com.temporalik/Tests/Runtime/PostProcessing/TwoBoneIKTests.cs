@@ -50,7 +50,7 @@ namespace TemporalIK.Tests.PostProcessing
             var goal = shoulder + new Vector3(-0.1f, -0.2f, 0.3f);
             var axis = Vector3.Normalize(goal - shoulder);
 
-            TwoBoneIK.Solve(pose, Arm, ForeArm, Hand, goal, Down);
+            TwoBoneIK.Solve(pose, Arm, ForeArm, Hand, goal, Vector3.Zero);
 
             // The elbow's offset from the shoulder–goal line points the same way as before the solve.
             Vector3 Offset(Vector3 elbow) => (elbow - shoulder) - axis * Vector3.Dot(elbow - shoulder, axis);
