@@ -1,0 +1,213 @@
+using System;
+using TemporalIK.Core.Calibration;
+using TemporalIK.Core.Features;
+using TemporalIK.Core.Kinematics;
+using TemporalIK.Core.Tracking;
+using TemporalIK.Inference.Batching;
+using TemporalIK.Inference.Networking;
+using UnityEngine;
+
+namespace TemporalIK.Unity
+{
+    /// <summary>
+    /// One avatar of a <see cref="CrowdDriver"/>: its tracker source (a remote player's stream, a recording), its
+    /// calibration and tracking space, and, as a <see cref="PoseSource"/>, its pose for a
+    /// <see cref="HumanoidPoseApplier"/> or <see cref="SkeletonView"/>. Enabling it joins the crowd, disabling it leaves.
+    /// </summary>
+    /// <remarks>
+    /// Samples are read from the source each frame and go through the avatar's <see cref="TrackerJitterBuffer"/>
+    /// (arrival stamped in unscaled time), played <see cref="InterpolationDelay"/> behind the fastest sample. For a
+    /// network stream set it to cover the jitter (see Documentation~/multiplayer.md); for a local source a few tens of
+    /// milliseconds are enough.
+    /// </remarks>
+    [AddComponentMenu("Temporal IK/Crowd Avatar")]
+    [HelpURL(HelpUrls.Root + "multiplayer.md#crowdavatar")]
+    [DisallowMultipleComponent]
+    public sealed class CrowdAvatar : PoseSource
+    {
+        const int SamplesPerBatch = 16;
+
+        [SerializeField, Tooltip("The Crowd Driver that steps this avatar with the others.")]
+        CrowdDriver m_Crowd;
+
+        [SerializeField, Tooltip("Where this avatar's head and hand poses come from (a network stream's source, a Recorded Tracker Source).")]
+        TrackerSource m_TrackerSource;
+
+        [SerializeField, Tooltip("This avatar's calibration; without one, devices count as joints and the body is the model's reference size.")]
+        CalibrationProfile m_Calibration;
+
+        [SerializeField, Tooltip("The transform the device poses are relative to; world space when empty.")]
+        Transform m_TrackingSpace;
+
+        [SerializeField, Tooltip("Seconds the avatar is played behind its fastest sample: the jitter it absorbs, and the delay it adds.")]
+        float m_InterpolationDelay = 0.05f;
+
+        readonly TrackerFrame[] m_Batch = new TrackerFrame[SamplesPerBatch];
+        readonly System.Numerics.Vector3[] m_LocalPositions = new System.Numerics.Vector3[CanonicalSkeleton.JointCount];
+        readonly System.Numerics.Quaternion[] m_LocalRotations = new System.Numerics.Quaternion[CanonicalSkeleton.JointCount];
+        AvatarSlot m_Slot;
+        CanonicalPose m_Pose;
+        CrowdDriver m_JoinedCrowd;
+        double m_LastSample = double.NegativeInfinity;
+        int m_SeenDiscontinuity;
+        bool m_HasPose;
+
+        /// <summary>The driver stepping this avatar. Setting it moves the avatar to the other crowd.</summary>
+        public CrowdDriver Crowd
+        {
+            get => m_Crowd;
+            set
+            {
+                if (ReferenceEquals(value, m_Crowd)) return;
+                if (isActiveAndEnabled) Leave();
+                m_Crowd = value;
+                if (isActiveAndEnabled) Join();
+            }
+        }
+
+        /// <summary>Where the head and hand poses come from.</summary>
+        public TrackerSource TrackerSource
+        {
+            get => m_TrackerSource;
+            set
+            {
+                m_TrackerSource = value;
+                m_LastSample = double.NegativeInfinity;
+                Restart();
+            }
+        }
+
+        /// <summary>The avatar's calibration profile; setting it applies it (a body size not seen before allocates its skeleton).</summary>
+        public CalibrationProfile CalibrationProfile
+        {
+            get => m_Calibration;
+            set
+            {
+                m_Calibration = value;
+                if (m_Slot != null) m_Slot.Calibration = BodyCalibration();
+            }
+        }
+
+        /// <summary>The tracking space transform (null: world).</summary>
+        public Transform TrackingSpace
+        {
+            get => m_TrackingSpace;
+            set => m_TrackingSpace = value;
+        }
+
+        /// <summary>Seconds played behind the fastest sample (0 to 2).</summary>
+        public float InterpolationDelay
+        {
+            get => m_InterpolationDelay;
+            set
+            {
+                if (!(value >= 0 && value <= 2)) throw new ArgumentOutOfRangeException(nameof(value), value, "the interpolation delay must be between 0 and 2 seconds");
+                m_InterpolationDelay = value;
+                if (m_Slot != null) m_Slot.Buffer.InterpolationDelay = value;
+            }
+        }
+
+        /// <summary>The avatar's slot in the crowd's predictor while it has one: tracking status, warm-up, buffer counts.</summary>
+        public AvatarSlot Slot => m_Slot;
+
+        /// <summary>The latest pose (root position, local and global rotations, global positions), in tracking space.</summary>
+        public CanonicalPose LatestPose => m_HasPose ? m_Pose : null;
+
+        /// <inheritdoc/>
+        public override Skeleton Skeleton => m_Slot?.Skeleton;
+
+        /// <inheritdoc/>
+        public override bool HasPose => m_HasPose;
+
+        /// <inheritdoc/>
+        public override ReadOnlySpan<System.Numerics.Vector3> LocalPositions => m_LocalPositions;
+
+        /// <inheritdoc/>
+        public override ReadOnlySpan<System.Numerics.Quaternion> LocalRotations => m_LocalRotations;
+
+        /// <inheritdoc/>
+        public override Transform PoseSpace => m_TrackingSpace;
+
+        /// <summary>Forgets this avatar's motion (recurrent state, previous samples; the warm-up runs again), e.g. after a teleport.</summary>
+        public void Restart()
+        {
+            if (m_Slot == null) return;
+            m_Slot.Restart();
+            m_Slot.Buffer.Clear();
+            m_HasPose = false;
+            if (m_TrackerSource != null) m_SeenDiscontinuity = m_TrackerSource.Discontinuity;
+        }
+
+        void OnValidate() => m_InterpolationDelay = Mathf.Max(0f, m_InterpolationDelay);
+
+        void OnEnable() => Join();
+
+        void OnDisable() => Leave();
+
+        void Join()
+        {
+            if (m_Crowd == null)
+            {
+                Debug.LogWarning($"{name}: {nameof(CrowdAvatar)} has no Crowd Driver; assign one", this);
+                return;
+            }
+            m_JoinedCrowd = m_Crowd;
+            m_Crowd.Add(this);
+        }
+
+        void Leave()
+        {
+            if (m_JoinedCrowd != null) m_JoinedCrowd.Remove(this);
+            m_JoinedCrowd = null;
+        }
+
+        internal BodyCalibration BodyCalibration() => m_Calibration != null ? m_Calibration.ToBodyCalibration() : null;
+
+        /// <summary>The crowd gave this avatar a slot.</summary>
+        internal void Seat(AvatarSlot slot)
+        {
+            m_Slot = slot;
+            slot.Buffer.InterpolationDelay = m_InterpolationDelay;
+            if (m_Pose == null) m_Pose = new CanonicalPose(slot.Skeleton);
+            m_HasPose = false;
+            if (m_TrackerSource != null) m_SeenDiscontinuity = m_TrackerSource.Discontinuity;
+        }
+
+        /// <summary>The crowd took the slot back (the avatar left, or the model was unloaded).</summary>
+        internal void Unseat()
+        {
+            m_Slot = null;
+            m_HasPose = false;
+        }
+
+        /// <summary>New samples from the source into the buffer, stamped with their arrival.</summary>
+        internal void TakeSamples(double now)
+        {
+            if (m_Slot == null || m_TrackerSource == null) return;
+            if (m_TrackerSource.Discontinuity != m_SeenDiscontinuity)
+            {
+                m_Slot.Restart();
+                m_SeenDiscontinuity = m_TrackerSource.Discontinuity;
+            }
+            int n;
+            while ((n = m_TrackerSource.ReadSamples(m_LastSample, m_Batch)) > 0)
+            {
+                for (int i = 0; i < n; i++) m_Slot.AddSample(m_Batch[i], now);
+                m_LastSample = m_Batch[n - 1].Time;
+                if (n < m_Batch.Length) break;
+            }
+        }
+
+        /// <summary>The pose for this frame, once the avatar has had a tick.</summary>
+        internal void Publish(double now)
+        {
+            if (m_Slot == null || !m_Slot.Evaluate(now, m_Pose)) return;
+            var skeleton = m_Slot.Skeleton;
+            m_LocalPositions[0] = m_Pose.RootPosition;
+            for (int j = 1; j < m_LocalPositions.Length; j++) m_LocalPositions[j] = skeleton.RestOffsets[j];
+            m_Pose.LocalRotations.AsSpan().CopyTo(m_LocalRotations);
+            m_HasPose = true;
+            PoseVersion++;
+        }
+    }
+}
