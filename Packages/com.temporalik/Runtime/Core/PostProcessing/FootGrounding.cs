@@ -9,7 +9,7 @@ namespace TemporalIK.Core.PostProcessing
     /// Stage 3: feet on the floor. A foot touches down when its ankle is near its standing height and slow over the
     /// floor; it is then locked where it was shown (settling onto the floor) with the rotation it had, until the network
     /// lifts it, speeds it up or drifts away. The lock's weight eases in at touch-down and out at the release
-    /// (smoothstep over <see cref="PoseProcessorSettings.ReleaseSeconds"/>), so the foot's speed never jumps. The leg
+    /// (smoothstep over <see cref="PoseProcessorSettings.TouchDownSeconds"/> and <see cref="PoseProcessorSettings.ReleaseSeconds"/>), so the foot's speed never jumps. The leg
     /// reaches the shown ankle by two-bone IK (the network's knee as the pole, a soft limit of reach). Ankles never go
     /// more than a centimetre below their standing height (a soft clamp) and toes never below the floor.
     /// </summary>
@@ -83,7 +83,8 @@ namespace TemporalIK.Core.PostProcessing
             }
 
             // Ease the lock's weight in or out, and settle the lock onto the floor.
-            float ramp = s.ReleaseSeconds > 0 && dt > 0 ? dt / s.ReleaseSeconds : 1;
+            float seconds = state.InContact ? s.TouchDownSeconds : s.ReleaseSeconds;
+            float ramp = seconds > 0 && dt > 0 ? dt / seconds : 1;
             state.Ramp = state.InContact ? Math.Min(1, state.Ramp + ramp) : Math.Max(0, state.Ramp - ramp);
             state.Weight = state.Ramp * state.Ramp * (3 - 2 * state.Ramp);
             if (state.InContact && dt > 0)

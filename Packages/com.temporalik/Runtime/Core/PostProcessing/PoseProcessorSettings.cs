@@ -89,6 +89,9 @@ namespace TemporalIK.Core.PostProcessing
         /// <summary>Grounding: a locked foot is released when the network's foot has drifted this far from it over the floor.</summary>
         public float MaxLockDistance;
 
+        /// <summary>Grounding: seconds over which a foot that touches down eases into its lock (smoothstep).</summary>
+        public float TouchDownSeconds;
+
         /// <summary>Grounding: seconds over which a released foot blends from its lock back to the network's foot.</summary>
         public float ReleaseSeconds;
 
@@ -113,10 +116,11 @@ namespace TemporalIK.Core.PostProcessing
             ArmSoftness = 0.01f,
             TrackingFadeSeconds = 0.25f,
             FloorHeight = 0f,
-            ContactHeight = 0.05f,
-            ContactSpeed = 0.4f,
-            ReleaseFactor = 1.5f,
-            MaxLockDistance = 0.15f,
+            ContactHeight = 0.07f,
+            ContactSpeed = 1f,
+            ReleaseFactor = 3f,
+            MaxLockDistance = 0.25f,
+            TouchDownSeconds = 0.06f,
             ReleaseSeconds = 0.2f,
         };
 
@@ -156,6 +160,7 @@ namespace TemporalIK.Core.PostProcessing
             if (!(ReleaseFactor >= 1) || float.IsInfinity(ReleaseFactor))
                 throw new ArgumentOutOfRangeException(nameof(ReleaseFactor), ReleaseFactor, "must be 1 or more (release above the touch-down thresholds)");
             Positive(MaxLockDistance, nameof(MaxLockDistance));
+            NotNegative(TouchDownSeconds, nameof(TouchDownSeconds));
             NotNegative(ReleaseSeconds, nameof(ReleaseSeconds));
             if (BodyMode != BodyMode.FullBody && BodyMode != BodyMode.UpperBody)
                 throw new ArgumentOutOfRangeException(nameof(BodyMode), BodyMode, "must be FullBody or UpperBody");

@@ -248,17 +248,17 @@ namespace TemporalIK.Tests.PostProcessing
                 processor.Process(pose, Devices(pose, f * Dt), f == 0 ? 0 : Dt);
                 var ankle = pose.GlobalPositions[CanonicalSkeleton.LeftFoot];
                 if (f < 30) Assert.That(processor.LeftFoot.InContact, Is.True, $"frame {f}");
-                // The lock eases in over the release time (0.2 s, 10 frames), then holds.
-                if (f >= 10 && f < 30) Assert.That(Vector3.Distance(ankle, lockAt), Is.LessThan(1e-3f), $"frame {f}: locked where it touched down");
+                // The lock eases in over the touch-down time (0.06 s, 3 frames), then holds.
+                if (f >= 3 && f < 30) Assert.That(Vector3.Distance(ankle, lockAt), Is.LessThan(1e-3f), $"frame {f}: locked where it touched down");
                 if (f > 0) largestStep = Math.Max(largestStep, Vector3.Distance(ankle, previous));
                 if (f > 0 && released < 0 && !processor.LeftFoot.InContact)
                 {
                     released = f;
-                    Assert.That(Vector3.Distance(ankle, previous), Is.LessThan(0.005f), "the release starts from rest: no jump towards the network's foot");
+                    Assert.That(Vector3.Distance(ankle, previous), Is.LessThan(0.01f), "the release starts from rest (a quarter of the network foot's 4 cm step): no jump towards it");
                 }
                 previous = ankle;
             }
-            Assert.That(released, Is.EqualTo(30), "released as soon as the network lifts it fast");
+            Assert.That(released, Is.InRange(31, 45), "released once the network has lifted it well away");
             Assert.That(processor.RightFoot.InContact, Is.True);
             // Catching up with the network's foot, which moves 4 cm per frame, the shown foot moves faster for a while, never a jump.
             Assert.That(largestStep, Is.LessThan(0.1f));
