@@ -11,6 +11,7 @@ using ModelMetadata = TemporalIK.Inference.ModelMetadata;
 using Microsoft.ML.OnnxRuntime.Tensors;
 using Spectre.Console;
 using TemporalIK.Core.Features;
+using TemporalIK.Core.PostProcessing;
 using TemporalIK.Core.Tracking;
 using TemporalIK.Inference;
 
@@ -126,6 +127,12 @@ namespace TemporalIK.Cli.Commands
             public double FrameBytesPerStep { get; set; }
             public double DisplayFrameMeanUs { get; set; }
             public double DisplayFrameBytes { get; set; }
+            public double PostP50Us { get; set; }
+            public double PostP99Us { get; set; }
+            public double PostBytesPerFrame { get; set; }
+            public double PostSmoothingP50Us { get; set; }
+            public double PostPinningP50Us { get; set; }
+            public double PostGroundingP50Us { get; set; }
             public double EncodeP50Us { get; set; }
             public double DecodeP50Us { get; set; }
             public int OfflineTicks { get; set; }
@@ -174,6 +181,9 @@ namespace TemporalIK.Cli.Commands
                 result.FrameBytesPerStep = perStep;
                 (result.DisplayFrameMeanUs, result.DisplayFrameBytes) = MeasureDisplayFrames(predictor, steps);
                 (result.EncodeP50Us, result.DecodeP50Us) = MeasureFeatures(predictor.Metadata, predictor.Skeleton, Math.Min(steps, 20_000));
+
+                Status(progress, "post-processing (PoseProcessor: smoothing, head and hand pins, grounding)");
+                MeasurePostProcessing(predictor, Math.Min(steps, 50_000), result);
 
                 Status(progress, $"offline recording ({offlineTicks:N0} samples at {predictor.FrameRate:0.#} Hz, PredictRecording)");
                 var recording = new TrackerFrame[offlineTicks];
@@ -306,6 +316,59 @@ namespace TemporalIK.Cli.Commands
             return (sum / kept * 1e6 / Stopwatch.Frequency, (double)allocated / frames);
         }
 
+        // The post-processing chain on the network's poses of a synthetic walk (all stages, then each alone), per pose shown.
+        static void MeasurePostProcessing(PosePredictor predictor, int frames, Result result)
+        {
+            const int Poses = 1000;
+            predictor.Reset();
+            int n = TemporalIK.Core.Kinematics.CanonicalSkeleton.JointCount;
+            var roots = new Vector3[Poses];
+            var rotations = new Quaternion[Poses * n];
+            var samples = new TrackerFrame[Poses];
+            for (int i = 0; i < Poses; i++)
+            {
+                samples[i] = SyntheticFrame(i * predictor.TickPeriod);
+                predictor.Step(samples[i]);
+                roots[i] = predictor.Pose.RootPosition;
+                Array.Copy(predictor.Pose.LocalRotations, 0, rotations, i * n, n);
+            }
+            var pose = new CanonicalPose(predictor.Skeleton);
+            float dt = (float)predictor.TickPeriod;
+
+            (double p50, double p99, double bytes) Measure(PoseProcessorSettings settings)
+            {
+                var processor = new PoseProcessor(settings);
+                var ticks = new long[frames];
+                void Frame(int i)
+                {
+                    int k = i % Poses;
+                    pose.RootPosition = roots[k];
+                    Array.Copy(rotations, k * n, pose.LocalRotations, 0, n);
+                    pose.ComputeGlobals();
+                    long t0 = Stopwatch.GetTimestamp();
+                    processor.Process(pose, samples[k], i == 0 ? 0 : dt);
+                    ticks[i] = Stopwatch.GetTimestamp() - t0;
+                }
+                for (int i = 0; i < Math.Min(frames, 2000); i++) Frame(i);
+                long before = GC.GetAllocatedBytesForCurrentThread();
+                for (int i = 0; i < frames; i++) Frame(i);
+                long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
+                return (Percentile(ticks, 0.50), Percentile(ticks, 0.99), (double)allocated / frames);
+            }
+
+            var all = PoseProcessorSettings.Default;
+            (result.PostP50Us, result.PostP99Us, result.PostBytesPerFrame) = Measure(all);
+            var only = PoseProcessorSettings.None;
+            only.Smoothing = true;
+            result.PostSmoothingP50Us = Measure(only).p50;
+            only = PoseProcessorSettings.None;
+            only.PinHead = only.PinHands = true;
+            result.PostPinningP50Us = Measure(only).p50;
+            only = PoseProcessorSettings.None;
+            only.Grounding = true;
+            result.PostGroundingP50Us = Measure(only).p50;
+        }
+
         // The feature set alone, for the breakdown: encoding a tick, and decoding an output vector (with FK).
         static (double encode, double decode) MeasureFeatures(ModelMetadata metadata, TemporalIK.Core.Kinematics.Skeleton skeleton, int steps)
         {
@@ -392,6 +455,8 @@ namespace TemporalIK.Cli.Commands
             table.AddRow($"full frame p50 / p99 (PosePredictor.Step: features + inference + decode + FK, {r.FeatureSet})", $"{r.FrameP50Us:F1} / {r.FrameP99Us:F1} µs", "≤ 40 µs p50");
             table.AddRow("display frame at 90 Hz, mean of the fastest 99 % (FixedRateStepper: sample in, ticks when due, pose out)", $"{r.DisplayFrameMeanUs:F1} µs, {r.DisplayFrameBytes:G3} bytes", "");
             table.AddRow("  of which: encode features / decode + FK (p50)", $"{r.EncodeP50Us:F2} / {r.DecodeP50Us:F2} µs", "");
+            table.AddRow("post-processing p50 / p99 per pose (PoseProcessor, all stages)", $"{r.PostP50Us:F2} / {r.PostP99Us:F2} µs, {r.PostBytesPerFrame:G3} bytes", "≤ 20 µs, 0 bytes");
+            table.AddRow("  of which alone: smoothing / head + hand pins / grounding (p50)", $"{r.PostSmoothingP50Us:F2} / {r.PostPinningP50Us:F2} / {r.PostGroundingP50Us:F2} µs", "");
             table.AddRow($"bytes allocated per full frame ({r.Steps:N0} steps)", $"{r.FrameBytesPerStep:G3}", "0");
             table.AddRow($"offline model only, {r.OfflineTicks:N0} ticks (LstmSession.RunSequence)", $"{r.OfflineFramesPerSecond:N0} frames/s ({r.OfflineSeconds:F2} s); {r.OfflineFramesPerCpuSecond:N0} per CPU second", "≥ 100,000 frames/s");
             table.AddRow($"offline recording, {r.OfflineTicks:N0} ticks (PredictRecording: all stages)", $"{r.RecordingFramesPerSecond:N0} frames/s ({r.RecordingSeconds:F2} s); {r.RecordingFramesPerCpuSecond:N0} per CPU second", "≥ 100,000 frames/s");

@@ -21,6 +21,8 @@ namespace TemporalIK.Tests.Tools
             Assert.That(r.OfflineFramesPerSecond, Is.GreaterThan(0));
             Assert.That(r.RecordingFramesPerSecond, Is.GreaterThan(0));
             Assert.That(r.FeatureSet, Is.EqualTo("head-aligned"));
+            Assert.That(r.PostP50Us, Is.GreaterThan(0));
+            Assert.That(r.PostBytesPerFrame, Is.EqualTo(0), "post-processing allocates nothing per pose");
         }
     }
 }

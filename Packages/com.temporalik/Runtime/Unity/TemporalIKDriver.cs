@@ -3,6 +3,7 @@ using TemporalIK.Core.Avatar;
 using TemporalIK.Core.Calibration;
 using TemporalIK.Core.Features;
 using TemporalIK.Core.Kinematics;
+using TemporalIK.Core.PostProcessing;
 using TemporalIK.Core.Tracking;
 using TemporalIK.Inference;
 using UnityEngine;
@@ -50,6 +51,9 @@ namespace TemporalIK.Unity
         [SerializeField, Tooltip("How fast the cut-off rises with joint speed: higher lags less in fast motion.")]
         float m_SmoothingBeta = 0.5f;
 
+        [SerializeField, Tooltip("Post-processing of the network's pose: smoothing in the headset's frame, head and hands pinned to the devices, grounded feet (Documentation~/post-processing.md). Its smoothing, when on, replaces the One Euro smoothing above.")]
+        PoseProcessorSettings m_PostProcessing = PoseProcessorSettings.Default;
+
         readonly TrackerFrame[] m_Batch = new TrackerFrame[SamplesPerBatch];
         PosePredictor m_Predictor;
         FixedRateStepper m_Stepper;
@@ -62,6 +66,8 @@ namespace TemporalIK.Unity
         bool m_HasPose;
         TPoseCapture m_Capture;
         OneEuroPoseFilter m_Filter;
+        PoseProcessor m_Processor;
+        TrackerFrame m_LatestSample;
         double m_LastShown = double.NegativeInfinity;
         TPoseCalibrationSettings m_CalibrationSettings = TPoseCalibrationSettings.Default;
 
@@ -219,6 +225,7 @@ namespace TemporalIK.Unity
             // The read position in the source stays: only newer samples are fed after a restart.
             m_Stepper?.Reset();
             m_Filter?.Reset();
+            m_Processor?.Reset();
             m_HasPose = false;
             if (m_TrackerSource != null) m_SeenDiscontinuity = m_TrackerSource.Discontinuity;
         }
@@ -227,6 +234,15 @@ namespace TemporalIK.Unity
         {
             m_SmoothingCutoff = Mathf.Max(0.01f, m_SmoothingCutoff);
             m_SmoothingBeta = Mathf.Max(0f, m_SmoothingBeta);
+            try
+            {
+                m_PostProcessing.Validate();
+                if (m_Processor != null) m_Processor.Settings = m_PostProcessing;
+            }
+            catch (ArgumentOutOfRangeException e)
+            {
+                Debug.LogWarning($"{name}: post-processing setting out of range: {e.Message}", this);
+            }
             if (m_Filter != null)
             {
                 m_Filter.MinCutoff = m_SmoothingCutoff;
@@ -291,16 +307,25 @@ namespace TemporalIK.Unity
                     m_Stepper.AddSample(m_Batch[i]);
                 }
                 m_LastSample = m_Batch[n - 1].Time;
+                m_LatestSample = m_Batch[n - 1];
                 if (n < m_Batch.Length) break;
             }
 
             if (double.IsNegativeInfinity(m_LastSample) || !m_Stepper.Evaluate(m_LastSample, m_Pose)) return;
-            if (m_Smoothing)
+            if (m_Smoothing && !(m_PostProcessing.Smoothing && m_PostProcessing.AnyStage))
             {
                 var root = m_Pose.RootPosition;
                 m_Filter.Apply(ref root, m_Pose.LocalRotations, m_HasPose ? (float)(m_LastSample - m_LastShown) : 0f);
                 m_Pose.RootPosition = root;
                 m_Pose.ComputeGlobals();
+            }
+            if (m_PostProcessing.AnyStage)
+            {
+                // Pins go to the latest device poses (joint poses after the calibration's offsets).
+                if (m_Processor == null) m_Processor = new PoseProcessor(m_PostProcessing);
+                var joints = m_LatestSample;
+                if (m_Body != null) m_Body.Apply(m_LatestSample, out joints);
+                m_Processor.Process(m_Pose, joints, m_HasPose ? (float)(m_LastSample - m_LastShown) : 0f);
             }
             m_LastShown = m_LastSample;
             var skeleton = m_Predictor.Skeleton;
