@@ -22,7 +22,7 @@ namespace TemporalIK.Inference
         /// <summary>True when the graph fixes seq to 1: whole sequences then run one tick per call.</summary>
         public readonly bool SingleTick;
 
-        GraphSignature(int inputSize, int outputSize, int layers, int hidden, int fixedBatch, bool singleTick)
+        internal GraphSignature(int inputSize, int outputSize, int layers, int hidden, int fixedBatch, bool singleTick)
         {
             SingleTick = singleTick;
             InputSize = inputSize;

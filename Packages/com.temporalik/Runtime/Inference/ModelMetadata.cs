@@ -118,7 +118,10 @@ namespace TemporalIK.Inference
             }
         }
 
-        static ModelMetadata Parse(string text, string modelName, in GraphSignature graph)
+        /// <summary>The checks of <see cref="Read"/> on the metadata text alone, against a given graph signature (the fuzz
+        /// target's way in without an ONNX file); a malformed document raises <see cref="JsonFormatException"/>, which
+        /// <see cref="Read"/> wraps in a <see cref="ModelException"/>.</summary>
+        internal static ModelMetadata Parse(string text, string modelName, in GraphSignature graph)
         {
             var json = JsonValue.Parse(text, $"{modelName} metadata '{Key}'");
             if (json.Kind != JsonKind.Object) throw json.Error("expected a JSON object");

@@ -18,6 +18,10 @@ namespace TemporalIK.Core.Bvh
         /// <summary>Most channels a joint can list: each of the six at most once.</summary>
         const int k_MaxChannelsPerJoint = 6;
 
+        /// <summary>Longest joint name read (UTF-8 bytes). End Sites repeat their parent's name, so unbounded names would
+        /// let a small file allocate with the square of its size.</summary>
+        const int k_MaxNameBytes = 1024;
+
         /// <summary>Largest float array the runtime allows.</summary>
         const long k_MaxValues = 0x7FFFFFC7;
 
@@ -156,18 +160,11 @@ namespace TemporalIK.Core.Bvh
             }
         }
 
-        /// <summary>Reads the name after ROOT, JOINT or End (the rest of the line) and the opening brace.</summary>
+        /// <summary>Reads the name after ROOT, JOINT or End (the rest of the line, up to a '{') and the opening brace.</summary>
         static Pending OpenJoint(BvhScanner s, BvhJoint parent, bool endSite)
         {
-            string name = s.RestOfLine();
+            string name = s.RestOfLine(k_MaxNameBytes, endSite ? "'Site' and a name" : "a joint name");
             int nameLine = s.TokenLine, nameColumn = s.TokenColumn;
-            bool braceRead = false;
-            // "JOINT Hips {" puts the brace on the name's line.
-            if (name.EndsWith("{", StringComparison.Ordinal))
-            {
-                name = name.Substring(0, name.Length - 1).TrimEnd();
-                braceRead = true;
-            }
             if (endSite)
             {
                 // "End Site", optionally followed by a name for the site.
@@ -178,7 +175,7 @@ namespace TemporalIK.Core.Bvh
             }
             else if (name.Length == 0)
                 throw new BvhException(s.Source, nameLine, nameColumn, "end of line", parent == null ? "a root name after 'ROOT'" : "a joint name after 'JOINT'");
-            if (!braceRead) s.Expect("{");
+            s.Expect("{");
             return new Pending { Name = name, Parent = parent, IsEndSite = endSite };
         }
 

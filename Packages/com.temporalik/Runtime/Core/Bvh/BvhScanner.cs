@@ -182,10 +182,11 @@ namespace TemporalIK.Core.Bvh
         }
 
         /// <summary>
-        /// The rest of the current line after the last token, trimmed (a joint name may hold spaces or colons);
-        /// marks its start. The line break stays for the next token.
+        /// The rest of the current line after the last token, up to a '{' (left for the next token, so that a hierarchy
+        /// written on one line reads too), trimmed (a joint name may hold spaces or colons); marks its start. The line
+        /// break stays for the next token. Longer than <paramref name="maxBytes"/> is an error naming <paramref name="what"/>.
         /// </summary>
-        public string RestOfLine()
+        public string RestOfLine(int maxBytes, string what)
         {
             for (;;)
             {
@@ -208,7 +209,11 @@ namespace TemporalIK.Core.Bvh
                     if (!more) break;
                     continue;
                 }
-                if (m_Buffer[i] == (byte)'\n') break;
+                byte b = m_Buffer[i];
+                if (b == (byte)'\n' || b == (byte)'{') break;
+                // Checked while scanning: the buffer never grows for a "name" that runs on for megabytes.
+                if (i - start >= maxBytes)
+                    throw Error(Describe(new ReadOnlySpan<byte>(m_Buffer, start, i - start)), $"{what} of at most {maxBytes.ToString(CultureInfo.InvariantCulture)} bytes");
                 i++;
             }
             int end = i;

@@ -1,0 +1,47 @@
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.Linq;
+using NUnit.Framework;
+
+namespace TemporalIK.Tests.Reliability.Fuzzing
+{
+    /// <summary>
+    /// Every seed of fuzz/corpus/TARGET and every crasher a campaign kept in fuzz/crashers/TARGET, through the fuzz
+    /// target: each must parse or be refused with the reader's domain exception (see <see cref="FuzzTargets"/>).
+    /// </summary>
+    public class FuzzReplayTests
+    {
+        static readonly string[] s_Targets = { "bvh", "tracker", "metadata" };
+
+        static string FuzzFolder(string kind, string target) => Path.Combine(TestData.RepoRoot, "fuzz", kind, target);
+
+        static void Replay(string kind, string target, int atLeast)
+        {
+            var folder = FuzzFolder(kind, target);
+            var files = Directory.Exists(folder)
+                ? Directory.GetFiles(folder).Where(f => !Path.GetFileName(f).StartsWith(".", StringComparison.Ordinal)).OrderBy(f => f, StringComparer.Ordinal).ToArray()
+                : Array.Empty<string>();
+            Assert.That(files.Length, Is.GreaterThanOrEqualTo(atLeast), $"inputs in {folder}");
+            var failures = new List<string>();
+            foreach (var file in files)
+            {
+                try
+                {
+                    FuzzTargets.ByName[target](File.ReadAllBytes(file));
+                }
+                catch (Exception e)
+                {
+                    failures.Add($"{Path.GetFileName(file)}: {e.GetType().Name}: {e.Message}{(e.InnerException != null ? " <- " + e.InnerException.Message : "")}\n{e.StackTrace}");
+                }
+            }
+            Assert.That(failures, Is.Empty, $"{kind} of {target} that break the reader's contract");
+        }
+
+        [Test]
+        public void EverySeedParsesOrIsRefusedClearly([ValueSource(nameof(s_Targets))] string target) => Replay("corpus", target, 2);
+
+        [Test]
+        public void EveryCrasherFoundSoFarNowParsesOrIsRefusedClearly([ValueSource(nameof(s_Targets))] string target) => Replay("crashers", target, 0);
+    }
+}

@@ -1,0 +1,155 @@
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.Text;
+using TemporalIK.Core.Bvh;
+using TemporalIK.Core.Serialization;
+using TemporalIK.Core.Tracking;
+using TemporalIK.Inference;
+
+namespace TemporalIK.Tests.Reliability.Fuzzing
+{
+    /// <summary>
+    /// The fuzz targets (compiled into fuzz/TemporalIK.Fuzz and into the tests, which replay the corpora and the
+    /// crashers through them). For any input the only acceptable outcomes are a parsed result that keeps the reader's
+    /// invariants, or the reader's domain exception naming the source, line and column. Anything else — another
+    /// exception, a broken invariant, an allocation out of proportion to the input — escapes as an exception:
+    /// afl-fuzz records it as a crash, NUnit as a failure.
+    /// </summary>
+    public static class FuzzTargets
+    {
+        /// <summary>The targets by name, as fuzz/run.sh and the corpus folders name them.</summary>
+        public static readonly IReadOnlyDictionary<string, Action<byte[]>> ByName = new Dictionary<string, Action<byte[]>>
+        {
+            ["bvh"] = Bvh,
+            ["tracker"] = Tracker,
+            ["metadata"] = Metadata,
+        };
+
+        /// <summary>Source name the targets give the readers; messages must name it.</summary>
+        public const string SourceName = "fuzz-input";
+
+        // Managed bytes a target may allocate: a fixed allowance plus a multiple of the input. Real files stay far
+        // below (BVH about 3x, tracker CSV about 12x, metadata JSON about 40x their size); a Frames: count that sizes
+        // an array from the header, or names that grow with the square of the input, go far above.
+        const long k_FixedAllowance = 8L << 20;
+        const long k_PerInputByte = 256;
+
+        /// <summary>BVH bytes through <see cref="BvhReader.Read(Stream, string)"/>.</summary>
+        public static void Bvh(byte[] data)
+        {
+            long before = GC.GetAllocatedBytesForCurrentThread();
+            try
+            {
+                using var stream = new MemoryStream(data, false);
+                var document = BvhReader.Read(stream, SourceName);
+                CheckDocument(document);
+            }
+            catch (BvhException e)
+            {
+                Require(e.Source == SourceName, "BvhException.Source names the input", e);
+                Require(e.Line >= 1 && e.Column >= 1, $"BvhException has a 1-based line and column (got {e.Line}, {e.Column})", e);
+                Require(e.Message.StartsWith(SourceName + "(", StringComparison.Ordinal), "the message starts with source(line,column)", e);
+                Require(!string.IsNullOrEmpty(e.Expected) && !string.IsNullOrEmpty(e.Found), "the message says what was expected and found", e);
+            }
+            CheckAllocation(before, data.Length);
+        }
+
+        /// <summary>Tracker recording CSV bytes (UTF-8) through <see cref="TrackerRecording.Read(TextReader, string)"/>.</summary>
+        public static void Tracker(byte[] data)
+        {
+            long before = GC.GetAllocatedBytesForCurrentThread();
+            try
+            {
+                using var reader = new StreamReader(new MemoryStream(data, false), Encoding.UTF8);
+                var recording = TrackerRecording.Read(reader, SourceName);
+                CheckRecording(recording);
+            }
+            catch (TrackerRecordingException e)
+            {
+                Require(e.File == SourceName, "TrackerRecordingException.File names the input", e);
+                Require(e.Line >= 1 && e.Column >= 0, $"TrackerRecordingException has a 1-based line and a column (got {e.Line}, {e.Column})", e);
+                Require(e.Message.StartsWith(SourceName + ":" + e.Line, StringComparison.Ordinal), "the message starts with file:line", e);
+            }
+            CheckAllocation(before, data.Length);
+        }
+
+        /// <summary>The graph the metadata target checks against: the head-aligned 2 x 8 fixture's (35 in, 129 out).</summary>
+        internal static readonly GraphSignature MetadataGraph = new GraphSignature(35, 129, 2, 8, -1, false);
+
+        /// <summary>
+        /// Metadata JSON text through the checks <see cref="ModelMetadata.Read"/> makes, without an ONNX file: the
+        /// text against <see cref="MetadataGraph"/>. Read wraps a <see cref="JsonFormatException"/> in a
+        /// <see cref="ModelException"/>, so both are the domain's refusals here.
+        /// </summary>
+        public static void Metadata(byte[] data)
+        {
+            long before = GC.GetAllocatedBytesForCurrentThread();
+            string text = new UTF8Encoding(false, false).GetString(data);
+            try
+            {
+                var metadata = ModelMetadata.Parse(text, SourceName, MetadataGraph);
+                Require(metadata.InputSize == 35 && metadata.OutputSize == 129, "an accepted model matches the graph", null);
+                Require(metadata.FrameRate >= 1 && metadata.FrameRate <= 1000, "an accepted frame rate is in range", null);
+                Require(metadata.ReferenceSkeleton.JointCount == 21, "an accepted skeleton is canonical", null);
+                Require(metadata.CreateFeatureSet().InputSize == 35, "the accepted layout builds its feature set", null);
+            }
+            catch (ModelException e)
+            {
+                Require(e.ModelName == SourceName && e.Message.StartsWith($"model '{SourceName}': ", StringComparison.Ordinal), "ModelException names the model", e);
+            }
+            catch (JsonFormatException e)
+            {
+                Require(e.Message.StartsWith(SourceName, StringComparison.Ordinal), "JsonFormatException names the model's metadata", e);
+                Require(e.Line >= 0 && e.Column >= 0 && (e.Line == 0) == (e.Column == 0), $"JsonFormatException has a line and column (got {e.Line}, {e.Column})", e);
+            }
+            CheckAllocation(before, data.Length);
+        }
+
+        static void CheckDocument(BvhDocument d)
+        {
+            Require(d.SourceName == SourceName, "the document names its source", null);
+            Require(d.Joints.Count > 0 && d.Roots.Count > 0 && d.Joints[0].Parent == null, "a document has a root first", null);
+            Require(d.FrameTime > 0 && !double.IsInfinity(d.FrameTime), "the frame time is positive and finite", null);
+            Require(d.Motion.Length == (long)d.FrameCount * d.ChannelCount, "the motion holds frames x channels values", null);
+            int channels = 0;
+            for (int i = 0; i < d.Joints.Count; i++)
+            {
+                var j = d.Joints[i];
+                Require(j.Index == i, "joint indices follow the list", null);
+                Require(j.Parent == null || j.Parent.Index < i, "parents come before children", null);
+                Require(j.Parent == null || !j.Parent.IsEndSite, "End Sites have no children", null);
+                Require(j.ChannelStart == channels, "channels are laid out in joint order", null);
+                Require(!j.IsEndSite || j.Channels.Length == 0, "End Sites have no channels", null);
+                Require(j.Name != null && (j.IsEndSite || j.Name.Length > 0), "joints are named", null);
+                channels += j.Channels.Length;
+            }
+            Require(channels == d.ChannelCount, "the joints' channels add up to the document's", null);
+            foreach (var v in d.Motion) Require(!float.IsNaN(v) && !float.IsInfinity(v), "motion values are finite", null);
+        }
+
+        static void CheckRecording(TrackerRecording r)
+        {
+            double previous = double.NegativeInfinity;
+            foreach (var f in r.Frames)
+            {
+                Require(!double.IsNaN(f.Time) && !double.IsInfinity(f.Time), "times are finite", null);
+                Require(f.Time > previous, "times increase", null);
+                previous = f.Time;
+            }
+        }
+
+        static void CheckAllocation(long before, int inputLength)
+        {
+            long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
+            long allowed = k_FixedAllowance + k_PerInputByte * inputLength;
+            if (allocated > allowed)
+                throw new FuzzFailureException($"allocated {allocated:N0} bytes for {inputLength:N0} bytes of input (allowed {allowed:N0})", null);
+        }
+
+        static void Require(bool condition, string what, Exception domainException)
+        {
+            if (!condition) throw new FuzzFailureException("broken invariant: " + what, domainException);
+        }
+    }
+}
