@@ -327,6 +327,10 @@ namespace TemporalIK.Core.Retargeting
             /// </summary>
             void Pin(PinChain chain)
             {
+                // An end already on its source position (a source of the canonical proportions) keeps its chain as the
+                // rotations put it: near full extension the two-bone solution is ill-conditioned, and would bend and swing
+                // a straight limb by millimetres and degrees to reach where it already is.
+                if (Vector3.DistanceSquared(m_Positions[chain.End], m_SourcePositions[m_Map[chain.End]]) < 1e-10f) return;
                 if (chain.Assist >= 0) Reach(chain);
                 var root = m_Positions[chain.Upper];
                 var middle = m_Positions[chain.Middle];
