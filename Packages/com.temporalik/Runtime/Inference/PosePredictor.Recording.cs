@@ -40,6 +40,12 @@ namespace TemporalIK.Inference
         public SkeletalMotion PredictRecording(IReadOnlyList<TrackerFrame> samples, out DeviceTracking[] tracking,
             double maxInterpolationGap = DefaultMaxInterpolationGap)
         {
+            // Dispose on another thread waits for the native calls to finish (see the class remarks).
+            lock (m_Gate) return PredictRecordingLocked(samples, out tracking, maxInterpolationGap);
+        }
+
+        SkeletalMotion PredictRecordingLocked(IReadOnlyList<TrackerFrame> samples, out DeviceTracking[] tracking, double maxInterpolationGap)
+        {
             ThrowIfDisposed();
             if (samples == null) throw new ArgumentNullException(nameof(samples));
             if (samples.Count == 0) throw new ArgumentException("the recording has no samples", nameof(samples));

@@ -20,7 +20,8 @@ namespace TemporalIK.Inference
     /// samples at any other rate use <see cref="FixedRateStepper"/>.</para>
     /// <para>Not thread-safe: use an instance from one thread at a time. Separate instances are independent and
     /// may run on separate threads. <see cref="Dispose"/> releases the ONNX Runtime bindings, tensors and session;
-    /// every later call throws <see cref="ObjectDisposedException"/>.</para>
+    /// every later call throws <see cref="ObjectDisposedException"/>. Dispose may come from another thread while a
+    /// tick or a recording is running: it waits for that call to finish, so native memory is never freed under it.</para>
     /// <para>Never a NaN pose: inputs are guarded, and a tick whose network output is not finite keeps the
     /// previous pose, resets the recurrent state and counts in <see cref="ModelFaults"/>.</para>
     /// </remarks>
@@ -31,6 +32,9 @@ namespace TemporalIK.Inference
         readonly TrackerInputGuard m_Guard;
         readonly CanonicalPose m_Pose;
         readonly CanonicalPose m_Decoded;
+        // Held by every call into ONNX Runtime and by Dispose (uncontended in the usual one-thread use: no allocation,
+        // tens of nanoseconds), so that a Dispose from another thread cannot free the session under a running step.
+        readonly object m_Gate = new object();
         BodyCalibration m_Calibration;
         Skeleton m_Skeleton;
         float m_BodySize;
@@ -148,28 +152,38 @@ namespace TemporalIK.Inference
         /// </summary>
         public void Step(in TrackerFrame frame)
         {
-            ThrowIfDisposed();
-            Prepare(frame, out var clean, out var tracking);
-            StepPrepared(clean, tracking);
+            lock (m_Gate)
+            {
+                ThrowIfDisposed();
+                Prepare(frame, out var clean, out var tracking);
+                StepPrepared(clean, tracking);
+            }
         }
 
         /// <summary>Forgets the motion so far: zero recurrent state, no previous tick, no last good device poses.</summary>
         public void Reset()
         {
-            ThrowIfDisposed();
-            m_Lstm.ResetState();
-            m_Features.Reset();
-            m_Guard.Reset();
-            StepCount = 0;
-            Tracking = default;
+            lock (m_Gate)
+            {
+                ThrowIfDisposed();
+                m_Lstm.ResetState();
+                m_Features.Reset();
+                m_Guard.Reset();
+                StepCount = 0;
+                Tracking = default;
+            }
         }
 
-        /// <summary>Releases the ONNX Runtime bindings, tensors and session, in that order. Safe to call twice.</summary>
+        /// <summary>Releases the ONNX Runtime bindings, tensors and session, in that order. Safe to call twice, and from
+        /// another thread while a step runs (it waits for the step).</summary>
         public void Dispose()
         {
-            if (m_Disposed) return;
-            m_Disposed = true;
-            m_Lstm.Dispose();
+            lock (m_Gate)
+            {
+                if (m_Disposed) return;
+                m_Disposed = true;
+                m_Lstm.Dispose();
+            }
         }
 
         /// <summary>The guard, then the calibration offsets: the frame the features may see.</summary>
@@ -191,6 +205,11 @@ namespace TemporalIK.Inference
 
         /// <summary>One tick on a frame that has been through <see cref="Prepare"/> (possibly resampled since).</summary>
         internal void StepPrepared(in TrackerFrame clean, DeviceTracking tracking)
+        {
+            lock (m_Gate) StepPreparedLocked(clean, tracking);
+        }
+
+        void StepPreparedLocked(in TrackerFrame clean, DeviceTracking tracking)
         {
             ThrowIfDisposed();
             m_Features.EncodeInput(clean, m_Lstm.Input);
@@ -245,6 +264,9 @@ namespace TemporalIK.Inference
             }
             return sum == 0;
         }
+
+        /// <summary>The recurrent session, for tests that watch its state.</summary>
+        internal LstmSession Lstm => m_Lstm;
 
         void ThrowIfDisposed()
         {
