@@ -41,10 +41,18 @@ namespace TemporalIK.Inference
             double maxInterpolationGap = DefaultMaxInterpolationGap)
         {
             // Dispose on another thread waits for the native calls to finish (see the class remarks).
-            lock (m_Gate) return PredictRecordingLocked(samples, out tracking, maxInterpolationGap);
+            Enter();
+            try
+            {
+                return PredictRecordingEntered(samples, out tracking, maxInterpolationGap);
+            }
+            finally
+            {
+                Exit();
+            }
         }
 
-        SkeletalMotion PredictRecordingLocked(IReadOnlyList<TrackerFrame> samples, out DeviceTracking[] tracking, double maxInterpolationGap)
+        SkeletalMotion PredictRecordingEntered(IReadOnlyList<TrackerFrame> samples, out DeviceTracking[] tracking, double maxInterpolationGap)
         {
             ThrowIfDisposed();
             if (samples == null) throw new ArgumentNullException(nameof(samples));

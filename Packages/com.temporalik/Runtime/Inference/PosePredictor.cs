@@ -1,6 +1,7 @@
 using System;
 using System.IO;
 using System.Numerics;
+using System.Threading;
 using TemporalIK.Core.Calibration;
 using TemporalIK.Core.Features;
 using TemporalIK.Core.Kinematics;
@@ -32,9 +33,9 @@ namespace TemporalIK.Inference
         readonly TrackerInputGuard m_Guard;
         readonly CanonicalPose m_Pose;
         readonly CanonicalPose m_Decoded;
-        // Held by every call into ONNX Runtime and by Dispose (uncontended in the usual one-thread use: no allocation,
-        // tens of nanoseconds), so that a Dispose from another thread cannot free the session under a running step.
-        readonly object m_Gate = new object();
+        // 1 while a call into ONNX Runtime or Dispose runs: a Dispose from another thread waits for a running step
+        // instead of freeing the session under it. An interlocked flag, not Monitor: nothing allocated, ever.
+        int m_Busy;
         BodyCalibration m_Calibration;
         Skeleton m_Skeleton;
         float m_BodySize;
@@ -152,18 +153,24 @@ namespace TemporalIK.Inference
         /// </summary>
         public void Step(in TrackerFrame frame)
         {
-            lock (m_Gate)
+            Enter();
+            try
             {
                 ThrowIfDisposed();
                 Prepare(frame, out var clean, out var tracking);
-                StepPrepared(clean, tracking);
+                StepPreparedEntered(clean, tracking);
+            }
+            finally
+            {
+                Exit();
             }
         }
 
         /// <summary>Forgets the motion so far: zero recurrent state, no previous tick, no last good device poses.</summary>
         public void Reset()
         {
-            lock (m_Gate)
+            Enter();
+            try
             {
                 ThrowIfDisposed();
                 m_Lstm.ResetState();
@@ -172,17 +179,26 @@ namespace TemporalIK.Inference
                 StepCount = 0;
                 Tracking = default;
             }
+            finally
+            {
+                Exit();
+            }
         }
 
         /// <summary>Releases the ONNX Runtime bindings, tensors and session, in that order. Safe to call twice, and from
         /// another thread while a step runs (it waits for the step).</summary>
         public void Dispose()
         {
-            lock (m_Gate)
+            Enter();
+            try
             {
                 if (m_Disposed) return;
                 m_Disposed = true;
                 m_Lstm.Dispose();
+            }
+            finally
+            {
+                Exit();
             }
         }
 
@@ -206,10 +222,18 @@ namespace TemporalIK.Inference
         /// <summary>One tick on a frame that has been through <see cref="Prepare"/> (possibly resampled since).</summary>
         internal void StepPrepared(in TrackerFrame clean, DeviceTracking tracking)
         {
-            lock (m_Gate) StepPreparedLocked(clean, tracking);
+            Enter();
+            try
+            {
+                StepPreparedEntered(clean, tracking);
+            }
+            finally
+            {
+                Exit();
+            }
         }
 
-        void StepPreparedLocked(in TrackerFrame clean, DeviceTracking tracking)
+        void StepPreparedEntered(in TrackerFrame clean, DeviceTracking tracking)
         {
             ThrowIfDisposed();
             m_Features.EncodeInput(clean, m_Lstm.Input);
@@ -264,6 +288,15 @@ namespace TemporalIK.Inference
             }
             return sum == 0;
         }
+
+        /// <summary>Waits until no other thread is in a step, a recording or Dispose (see m_Busy); not reentrant.</summary>
+        void Enter()
+        {
+            var spin = new SpinWait();
+            while (Interlocked.CompareExchange(ref m_Busy, 1, 0) != 0) spin.SpinOnce();
+        }
+
+        void Exit() => Volatile.Write(ref m_Busy, 0);
 
         /// <summary>The recurrent session, for tests that watch its state.</summary>
         internal LstmSession Lstm => m_Lstm;
