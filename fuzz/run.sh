@@ -5,7 +5,8 @@
 # afl-fuzz (Debian's afl++) from fuzz/corpus/TARGET with fuzz/dict/TARGET.dict for SECONDS. Findings go to
 # fuzz/findings/TARGET (not committed). Every crash, and every hang that still exceeds HANG_SECONDS when rerun alone,
 # is copied to fuzz/crashers/TARGET/ under its content hash, where CrasherReplayTests replays it: commit it with
-# the fix. Prints executions, time and findings per target; exits 1 when anything new was found, 3 without afl-fuzz.
+# the fix. Prints executions, time and findings per target; exits 1 when anything new was found, 3 without afl-fuzz,
+# 4 when afl-fuzz itself failed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 targets=(bvh tracker metadata)
@@ -48,7 +49,7 @@ for target in "${targets[@]}"; do
       -- dotnet "$build/TemporalIK.Fuzz.dll" "$target" >"$out.log" 2>&1 || {
     echo "fuzz/run.sh: afl-fuzz failed for $target; the end of its log ($out.log):" >&2
     tail -20 "$out.log" >&2
-    exit 1
+    exit 4
   }
   stats=$out/default/fuzzer_stats
   stat() { awk -F' *: *' -v k="$1" '$1 == k { print $2 }' "$stats"; }
