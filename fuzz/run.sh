@@ -43,7 +43,7 @@ found=0
 for target in "${targets[@]}"; do
   out=fuzz/findings/$target
   rm -rf "$out"
-  mkdir -p "fuzz/crashers/$target"
+  mkdir -p fuzz/findings "fuzz/crashers/$target"
   timeout --kill-after=30 $((seconds + 180)) \
     afl-fuzz -i "fuzz/corpus/$target" -o "$out" -x "fuzz/dict/$target.dict" -t 5000 -m none -V "$seconds" \
       -- dotnet "$build/TemporalIK.Fuzz.dll" "$target" >"$out.log" 2>&1 || {

@@ -74,8 +74,9 @@ namespace TemporalIK.Tests.Reliability.Fuzzing
             CheckAllocation(before, data.Length);
         }
 
-        /// <summary>The graph the metadata target checks against: the head-aligned 2 x 8 fixture's (35 in, 129 out).</summary>
-        internal static readonly GraphSignature MetadataGraph = new GraphSignature(35, 129, 2, 8, -1, false);
+        /// <summary>The graph the metadata target checks against: the head-aligned 2 x 8 fixture's (35 in, 129 out).
+        /// A property, not a static field: instrumented code must not run before SharpFuzz has set up its coverage map.</summary>
+        internal static GraphSignature MetadataGraph => new GraphSignature(35, 129, 2, 8, -1, false);
 
         /// <summary>
         /// Metadata JSON text through the checks <see cref="ModelMetadata.Read"/> makes, without an ONNX file: the
