@@ -192,7 +192,8 @@ namespace TemporalIK.Tests.Reliability
             for (int c = 1; c < channels; c++) line.Append(' ').Append((-12.345f + c * 0.5f).ToString("0.###", CultureInfo.InvariantCulture));
             line.Append('\n');
             string rest = line.ToString();
-            int frames = (int)((bytes - header.Length) / (rest.Length + 6)) + 1;
+            // Each frame line is "0.123" (5 characters) and the rest; a thousand frames more than needed for the size.
+            int frames = (int)((bytes - header.Length) / (rest.Length + 5)) + 1000;
             header.Append("MOTION\nFrames: ").Append(frames).Append("\nFrame Time: .0083333\n");
             using var writer = new StreamWriter(path, false, new UTF8Encoding(false), 1 << 20);
             writer.Write(header.ToString());
