@@ -111,7 +111,7 @@ namespace TemporalIK.Core.PostProcessing
             PinWeight = 1f,
             NeckShare = 0.4f,
             SpineShare = 0f,
-            BodyFollowCutoff = 1f,
+            BodyFollowCutoff = 3f,
             ShoulderAssistDegrees = 20f,
             ArmSoftness = 0.01f,
             TrackingFadeSeconds = 0.25f,
