@@ -37,6 +37,7 @@ namespace TemporalIK.Cli.Commands
             public double BatchedInferenceBytesPerTick { get; set; }
             public double SeparateInferenceP50Us { get; set; }
             public double SeparateInferenceBytesPerTick { get; set; }
+            public double SharedSessionInferenceP50Us { get; set; }
             public double InferenceSpeedup { get; set; }
             public double BatchedTickP50Us { get; set; }
             public double BatchedTickP99Us { get; set; }
@@ -94,22 +95,32 @@ namespace TemporalIK.Cli.Commands
         {
             using var batched = new LstmSession(bytes, name, n);
             var single = new LstmSession[n];
+            var shared = new LstmSession[n];
+            using var options = LstmSession.CreateSessionOptions();
+            using var session = new Microsoft.ML.OnnxRuntime.InferenceSession(bytes, options);
             try
             {
-                for (int i = 0; i < n; i++) single[i] = new LstmSession(bytes, name, 1);
+                for (int i = 0; i < n; i++)
+                {
+                    single[i] = new LstmSession(bytes, name, 1);
+                    shared[i] = new LstmSession(session, false, name, 1); // one session's weights for every row: no cache misses between calls
+                }
                 result.Layers = batched.Layers;
                 result.Hidden = batched.HiddenSize;
                 var batchedTimes = new long[ticks];
                 var singleTimes = new long[ticks];
+                var sharedTimes = new long[ticks];
                 const int block = 100;
-                for (int k = 0; k < 200; k++) { FillInputs(batched, single, k); batched.Step(); foreach (var s in single) s.Step(); } // warm-up
+                for (int k = 0; k < 200; k++) { FillInputs(batched, single, k); batched.Step(); foreach (var s in single) s.Step(); foreach (var s in shared) s.Step(); } // warm-up
                 long batchedBytes = 0, singleBytes = 0;
                 for (int start = 0; start < ticks; start += block)
                 {
                     int count = Math.Min(block, ticks - start);
                     batchedBytes += TimeBatchedCalls(batched, single, start, count, batchedTimes);
                     singleBytes += TimeSingleCalls(batched, single, start, count, singleTimes);
+                    TimeSingleCalls(batched, shared, start, count, sharedTimes);
                 }
+                row.SharedSessionInferenceP50Us = Percentile(sharedTimes, 0.5);
                 row.BatchedInferenceP50Us = Percentile(batchedTimes, 0.5);
                 row.BatchedInferenceP99Us = Percentile(batchedTimes, 0.99);
                 row.BatchedInferenceBytesPerTick = (double)batchedBytes / ticks;
@@ -120,6 +131,7 @@ namespace TemporalIK.Cli.Commands
             finally
             {
                 foreach (var s in single) s?.Dispose();
+                foreach (var s in shared) s?.Dispose();
             }
         }
 
@@ -271,7 +283,7 @@ namespace TemporalIK.Cli.Commands
             return max;
         }
 
-        // Joins from zero state every 4 s into takes of real motion (tracker frames synthesised from the mocap at the
+        // Joins from zero state every second into takes of real motion (tracker frames synthesised from the mocap at the
         // model's rate), each against an avatar that has been there from the take's start; the synthetic walk without data.
         static WarmUpFigures MeasureWarmUp(byte[] bytes, string name, string folder)
         {
@@ -296,9 +308,10 @@ namespace TemporalIK.Cli.Commands
             int never = 0;
             foreach (var take in takes)
             {
-                for (int join = window; join + window <= take.Length; join += window)
+                int every = (int)Math.Round(batch.FrameRate), first = 2 * every;
+                for (int join = first; join + window <= take.Length; join += every)
                 {
-                    // Each join against a run warmed from the take's start, compared over the following 4 s.
+                    // A join every second from 2 s in, each against a run warmed from the take's start, compared over the following 4 s.
                     var span = new ArraySegment<TrackerFrame>(take, 0, join + window);
                     int ticks = WarmUp.TicksToConverge(batch, span, join);
                     if (ticks < 0) never++;
@@ -321,19 +334,21 @@ namespace TemporalIK.Cli.Commands
 
         static void PrintCrowd(CrowdResult r)
         {
-            AnsiConsole.MarkupLine($"model [bold]{Markup.Escape(r.Model)}[/]: LSTM {r.Layers} x {r.Hidden}; {Markup.Escape(r.Machine)}; {r.Ticks:N0} ticks per figure, medians");
-            var table = new Table()
-                .AddColumn("avatars").AddColumn("rows")
-                .AddColumn("model call: batched").AddColumn("separate calls").AddColumn("speed-up")
-                .AddColumn("full tick: batched").AddColumn("per avatar").AddColumn("separate").AddColumn("per avatar")
-                .AddColumn("bytes/tick batched (call, tick)").AddColumn("max |diff|");
+            AnsiConsole.MarkupLine($"model [bold]{Markup.Escape(r.Model)}[/]: LSTM {r.Layers} x {r.Hidden}; {Markup.Escape(r.Machine)}; {r.Ticks:N0} ticks per figure, medians (µs)");
+            var calls = new Table().AddColumn("avatars").AddColumn("rows").AddColumn("one batched call").AddColumn("p99")
+                .AddColumn("one call each").AddColumn("(one shared session)").AddColumn("speed-up").AddColumn("bytes/tick");
             foreach (var row in r.Rows)
-                table.AddRow(
-                    row.Avatars.ToString(), row.BatchRows.ToString(),
-                    $"{row.BatchedInferenceP50Us:F1} µs (p99 {row.BatchedInferenceP99Us:F1})", $"{row.SeparateInferenceP50Us:F1} µs", $"{row.InferenceSpeedup:F1}x",
-                    $"{row.BatchedTickP50Us:F1} µs", $"{row.BatchedTickPerAvatarUs:F2} µs", $"{row.SeparateTickP50Us:F1} µs", $"{row.SeparateTickPerAvatarUs:F2} µs",
-                    $"{row.BatchedInferenceBytesPerTick:G3}, {row.BatchedTickBytesPerTick:G3}", $"{row.MaxAbsDifference:G2}");
-            AnsiConsole.Write(table);
+                calls.AddRow(row.Avatars.ToString(), row.BatchRows.ToString(), $"{row.BatchedInferenceP50Us:F1}", $"{row.BatchedInferenceP99Us:F1}",
+                    $"{row.SeparateInferenceP50Us:F1}", $"{row.SharedSessionInferenceP50Us:F1}", $"{row.InferenceSpeedup:F1}x", $"{row.BatchedInferenceBytesPerTick:G3}");
+            AnsiConsole.MarkupLine("[bold]model call per tick[/] (LstmSession.Step: one call of N rows against N calls of one row)");
+            AnsiConsole.Write(calls);
+            var ticks = new Table().AddColumn("avatars").AddColumn("batched tick").AddColumn("per avatar").AddColumn("one predictor each")
+                .AddColumn("per avatar").AddColumn("speed-up").AddColumn("bytes/tick").AddColumn("max |diff|");
+            foreach (var row in r.Rows)
+                ticks.AddRow(row.Avatars.ToString(), $"{row.BatchedTickP50Us:F1}", $"{row.BatchedTickPerAvatarUs:F2}", $"{row.SeparateTickP50Us:F1}",
+                    $"{row.SeparateTickPerAvatarUs:F2}", $"{row.TickSpeedup:F1}x", $"{row.BatchedTickBytesPerTick:G3}", $"{row.MaxAbsDifference:G2}");
+            AnsiConsole.MarkupLine("[bold]full tick[/] (guard, features, model, decode, FK: BatchPosePredictor.Step against one PosePredictor.Step per avatar)");
+            AnsiConsole.Write(ticks);
             var w = r.WarmUp;
             if (w != null)
                 AnsiConsole.MarkupLine($"warm-up ({Markup.Escape(w.Data)}, {w.Joins} joins): an avatar joining from zero state is within 1 cm of a warmed-up run after " +

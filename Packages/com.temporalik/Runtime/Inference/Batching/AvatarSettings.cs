@@ -38,14 +38,15 @@ namespace TemporalIK.Inference.Batching
         public int BufferCapacity;
 
         /// <summary>
-        /// The defaults: a 0.2 s hold and a 0.3 s fade at 50 Hz (the warm-up measured with the shipped model is
-        /// within 1 cm by then; see Documentation~/multiplayer.md), smoothing as the single-avatar driver (1.5 Hz,
-        /// 0.5), an 80 ms network delay, 0.25 s longest gap, 64 samples.
+        /// The defaults: a 0.5 s hold and a 0.5 s fade at 50 Hz (25 + 25 ticks: measured with the shipped 2 x 128 model
+        /// on cmu-val, an avatar joining from zero state is within 1 cm of a warmed-up one after 25 ticks in half the
+        /// joins and 42 in nine of ten; see Documentation~/multiplayer.md), smoothing as the single-avatar driver
+        /// (1.5 Hz, 0.5), an 80 ms network delay, 0.25 s longest gap, 64 samples.
         /// </summary>
         public static AvatarSettings Default => new AvatarSettings
         {
-            WarmUpHoldTicks = 10,
-            WarmUpFadeTicks = 15,
+            WarmUpHoldTicks = 25,
+            WarmUpFadeTicks = 25,
             Smoothing = true,
             SmoothingCutoff = 1.5f,
             SmoothingBeta = 0.5f,

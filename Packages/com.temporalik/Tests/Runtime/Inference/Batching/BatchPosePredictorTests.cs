@@ -15,11 +15,22 @@ namespace TemporalIK.Tests.Inference.Batching
 {
     public class BatchPosePredictorTests
     {
+        const string ShippedModel = "Runtime/Models/temporalik-default.onnx";
+
         static BatchPosePredictor Open(int capacity, AvatarSettings? settings = null) =>
             new BatchPosePredictor(ModelFixtures.Bytes(ModelFixtures.HeadAligned), ModelFixtures.HeadAligned, capacity, settings ?? AvatarSettings.Raw);
 
         static PosePredictor Alone(BodyCalibration calibration) =>
             new PosePredictor(ModelFixtures.Bytes(ModelFixtures.HeadAligned), ModelFixtures.HeadAligned, calibration);
+
+        /// <summary>The model file of a test case: the small fixture, or the shipped model (the case is skipped where it is absent).</summary>
+        static byte[] ModelBytes(string model)
+        {
+            if (model == ModelFixtures.HeadAligned) return ModelFixtures.Bytes(model);
+            var path = TestData.PackageFile(model);
+            if (!System.IO.File.Exists(path)) Assert.Ignore($"{model} is not in this checkout");
+            return System.IO.File.ReadAllBytes(path);
+        }
 
         /// <summary>Avatar <paramref name="who"/>'s device frame at tick <paramref name="k"/>: the synthetic walk, shifted in time and place per avatar, with a dropout now and then.</summary>
         static TrackerFrame Frame(int who, int k)
@@ -64,11 +75,13 @@ namespace TemporalIK.Tests.Inference.Batching
             public int Ticks;
         }
 
-        [Test]
-        public void EveryAvatarGetsWhatStepping_ItAloneGives_OverTenThousandTicksWithJoinsAndLeavesInTheMiddle()
+        [TestCase(ModelFixtures.HeadAligned)]
+        [TestCase(ShippedModel)]
+        public void EveryAvatarGetsWhatSteppingItAloneGives_OverTenThousandTicksWithJoinsAndLeavesInTheMiddle(string model)
         {
             const int ticks = 10_000, capacity = 12;
-            using var batch = Open(capacity);
+            var bytes = ModelBytes(model);
+            using var batch = new BatchPosePredictor(bytes, model, capacity, AvatarSettings.Raw);
             var members = new List<Member>();
             var random = new Random(7);
             int nextWho = 0, joins = 0, leaves = 0, tierChanges = 0, lastRows = batch.BatchRows;
@@ -82,7 +95,7 @@ namespace TemporalIK.Tests.Inference.Batching
                     {
                         int who = nextWho++;
                         var calibration = CalibrationOf(who);
-                        members.Add(new Member { Who = who, Slot = batch.Join(calibration), Alone = Alone(calibration) });
+                        members.Add(new Member { Who = who, Slot = batch.Join(calibration), Alone = new PosePredictor(bytes, model, calibration) });
                         joins++;
                     }
                     if (k % 53 == 0 && members.Count > 1 && random.Next(2) == 0)
@@ -118,6 +131,7 @@ namespace TemporalIK.Tests.Inference.Batching
             {
                 foreach (var m in members) m.Alone.Dispose();
             }
+            TestContext.WriteLine($"{model}: {joins} joins, {leaves} leaves, {tierChanges} batch size changes; largest difference {worst:G3}");
             Assert.That(joins, Is.GreaterThan(20));
             Assert.That(leaves, Is.GreaterThan(10));
             Assert.That(tierChanges, Is.GreaterThan(4), "the batch size followed the number of avatars");
