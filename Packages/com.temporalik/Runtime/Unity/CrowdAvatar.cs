@@ -114,7 +114,7 @@ namespace TemporalIK.Unity
         public CanonicalPose LatestPose => m_HasPose ? m_Pose : null;
 
         /// <inheritdoc/>
-        public override Skeleton Skeleton => m_Slot?.Skeleton;
+        public override Skeleton Skeleton => m_HasPose ? m_Pose.Skeleton : m_Slot?.Skeleton;
 
         /// <inheritdoc/>
         public override bool HasPose => m_HasPose;
@@ -202,7 +202,7 @@ namespace TemporalIK.Unity
         internal void Publish(double now)
         {
             if (m_Slot == null || !m_Slot.Evaluate(now, m_Pose)) return;
-            var skeleton = m_Slot.Skeleton;
+            var skeleton = m_Pose.Skeleton; // the skeleton of the ticks shown (a new body size takes over with its first tick)
             m_LocalPositions[0] = m_Pose.RootPosition;
             for (int j = 1; j < m_LocalPositions.Length; j++) m_LocalPositions[j] = skeleton.RestOffsets[j];
             m_Pose.LocalRotations.AsSpan().CopyTo(m_LocalRotations);

@@ -75,16 +75,16 @@ namespace TemporalIK.Tests.Inference.Batching
             public int Ticks;
         }
 
-        [TestCase(ModelFixtures.HeadAligned)]
-        [TestCase(ShippedModel)]
-        public void EveryAvatarGetsWhatSteppingItAloneGives_OverTenThousandTicksWithJoinsAndLeavesInTheMiddle(string model)
+        [TestCase(ModelFixtures.HeadAligned, 12)]
+        [TestCase(ShippedModel, 6)] // fewer seats: each of its steps costs more
+        public void EveryAvatarGetsWhatSteppingItAloneGives_OverTenThousandTicksWithJoinsAndLeavesInTheMiddle(string model, int capacity)
         {
-            const int ticks = 10_000, capacity = 12;
+            const int ticks = 10_000;
             var bytes = ModelBytes(model);
             using var batch = new BatchPosePredictor(bytes, model, capacity, AvatarSettings.Raw);
             var members = new List<Member>();
             var random = new Random(7);
-            int nextWho = 0, joins = 0, leaves = 0, tierChanges = 0, lastRows = batch.BatchRows;
+            int nextWho = 0, joins = 0, leaves = 0, tierChanges = 0, lastRows = batch.BatchRows, trackingMismatches = 0;
             float worst = 0;
             try
             {
@@ -123,7 +123,7 @@ namespace TemporalIK.Tests.Inference.Batching
                     foreach (var m in members)
                     {
                         worst = Math.Max(worst, MaxDifference(m.Slot.Prediction, m.Alone.Pose));
-                        Assert.That(m.Slot.Tracking, Is.EqualTo(m.Alone.Tracking), $"tick {k}, avatar {m.Who}");
+                        if (!m.Slot.Tracking.Equals(m.Alone.Tracking)) trackingMismatches++;
                     }
                 }
             }
@@ -136,6 +136,7 @@ namespace TemporalIK.Tests.Inference.Batching
             Assert.That(leaves, Is.GreaterThan(10));
             Assert.That(tierChanges, Is.GreaterThan(4), "the batch size followed the number of avatars");
             Assert.That(worst, Is.LessThanOrEqualTo(1e-5f), "largest difference of a joint position (m) or rotation component");
+            Assert.That(trackingMismatches, Is.EqualTo(0), "ticks whose device tracking statuses differ");
         }
 
         [Test]
