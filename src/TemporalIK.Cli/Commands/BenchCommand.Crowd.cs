@@ -25,6 +25,16 @@ namespace TemporalIK.Cli.Commands
             public int Ticks { get; set; }
             public List<CrowdRow> Rows { get; set; } = new List<CrowdRow>();
             public WarmUpFigures WarmUp { get; set; }
+            public List<JitterRow> Network { get; set; } = new List<JitterRow>();
+        }
+
+        /// <summary>One simulated network through the jitter buffer: per interpolation delay, % of ticks played as lost tracking and % of samples dropped late.</summary>
+        public sealed class JitterRow
+        {
+            public string Network { get; set; }
+            public double[] DelaysMs { get; set; }
+            public double[] LostPercent { get; set; }
+            public double[] LatePercent { get; set; }
         }
 
         /// <summary>One avatar count: medians per tick (µs), bytes allocated per tick, and how far the two paths disagree.</summary>
@@ -88,6 +98,7 @@ namespace TemporalIK.Cli.Commands
             }
             Status(progress, "warm-up of a joining avatar");
             result.WarmUp = MeasureWarmUp(bytes, name, warmUpData);
+            result.Network = MeasureJitter();
             return result;
         }
 
@@ -111,7 +122,13 @@ namespace TemporalIK.Cli.Commands
                 var singleTimes = new long[ticks];
                 var sharedTimes = new long[ticks];
                 const int block = 100;
-                for (int k = 0; k < 200; k++) { FillInputs(batched, single, k); batched.Step(); foreach (var s in single) s.Step(); foreach (var s in shared) s.Step(); } // warm-up
+                for (var clock = Stopwatch.StartNew(); clock.Elapsed.TotalSeconds < 0.5;) // warm-up, as for the ticks
+                {
+                    FillInputs(batched, single, 0);
+                    batched.Step();
+                    foreach (var s in single) s.Step();
+                    foreach (var s in shared) s.Step();
+                }
                 long batchedBytes = 0, singleBytes = 0;
                 for (int start = 0; start < ticks; start += block)
                 {
@@ -197,10 +214,14 @@ namespace TemporalIK.Cli.Commands
                 var aloneTimes = new long[ticks];
                 double worst = 0;
                 const int block = 100;
-                const int warm = 200;
-                var scratch = new long[warm];
-                TimeBatchedTicks(batch, slots, frames, ring, 0, warm, scratch);
-                TimeAloneTicks(alone, frames, ring, 0, warm, scratch);
+                // Warm up for half a second at least: the JIT's tiering replaces the first code only after a delay.
+                var scratch = new long[block];
+                int warm = 0;
+                for (var clock = Stopwatch.StartNew(); warm < 200 || clock.Elapsed.TotalSeconds < 0.5; warm += block)
+                {
+                    TimeBatchedTicks(batch, slots, frames, ring, warm, block, scratch);
+                    TimeAloneTicks(alone, frames, ring, warm, block, scratch);
+                }
                 long batchedBytes = 0, aloneBytes = 0;
                 for (int start = 0; start < ticks; start += block)
                 {
@@ -332,6 +353,52 @@ namespace TemporalIK.Cli.Commands
             };
         }
 
+        // 120 s of a 50 Hz sender (20 ms fastest transit) through the buffer, for several networks and delays.
+        static List<JitterRow> MeasureJitter()
+        {
+            var delays = new[] { 0.02, 0.04, 0.06, 0.08, 0.12, 0.16 };
+            var networks = new (string name, Func<Random, int, double> extra, double loss)[]
+            {
+                ("jitter uniform 0-30 ms", (r, i) => r.NextDouble() * 0.03, 0),
+                ("jitter exponential, mean 15 ms, 2 % loss", (r, i) => -Math.Log(1 - r.NextDouble()) * 0.015, 0.02),
+                ("jitter exponential, mean 30 ms, 5 % loss", (r, i) => -Math.Log(1 - r.NextDouble()) * 0.03, 0.05),
+                ("steady, a 100 ms stall every 2 s", (r, i) => { double t = i / 50.0 % 2.0; return t < 0.1 ? 0.1 - t : 0; }, 0),
+            };
+            var rows = new List<JitterRow>();
+            foreach (var (network, extra, loss) in networks)
+            {
+                var row = new JitterRow { Network = network, DelaysMs = delays.Select(d => d * 1000).ToArray(), LostPercent = new double[delays.Length], LatePercent = new double[delays.Length] };
+                for (int d = 0; d < delays.Length; d++)
+                {
+                    var random = new Random(5);
+                    var packets = new List<(double arrival, TrackerFrame sample)>();
+                    var pose = new TrackerPose(System.Numerics.Vector3.Zero, System.Numerics.Quaternion.Identity);
+                    for (int i = 0; i < 50 * 120; i++)
+                    {
+                        if (random.NextDouble() < loss) continue;
+                        packets.Add((i / 50.0 + 0.02 + extra(random, i), new TrackerFrame { Time = i / 50.0, Head = pose, LeftHand = pose, RightHand = pose }));
+                    }
+                    packets.Sort((a, b) => a.arrival.CompareTo(b.arrival));
+                    var buffer = new TemporalIK.Inference.Networking.TrackerJitterBuffer(interpolationDelay: delays[d]);
+                    int next = 0, played = 0, lost = 0;
+                    for (int k = 0; k <= 120 * 50; k++)
+                    {
+                        double local = k / 50.0 + 0.003;
+                        while (next < packets.Count && packets[next].arrival <= local) { buffer.Add(packets[next].sample, packets[next].arrival); next++; }
+                        if (buffer.Sample(local, out var frame) && k > 250) // after the first 5 s
+                        {
+                            played++;
+                            if (!frame.Head.IsTracked) lost++;
+                        }
+                    }
+                    row.LostPercent[d] = 100.0 * lost / played;
+                    row.LatePercent[d] = 100.0 * buffer.LateSamples / packets.Count;
+                }
+                rows.Add(row);
+            }
+            return rows;
+        }
+
         static void PrintCrowd(CrowdResult r)
         {
             AnsiConsole.MarkupLine($"model [bold]{Markup.Escape(r.Model)}[/]: LSTM {r.Layers} x {r.Hidden}; {Markup.Escape(r.Machine)}; {r.Ticks:N0} ticks per figure, medians (µs)");
@@ -349,6 +416,15 @@ namespace TemporalIK.Cli.Commands
                     $"{row.SeparateTickPerAvatarUs:F2}", $"{row.TickSpeedup:F1}x", $"{row.BatchedTickBytesPerTick:G3}", $"{row.MaxAbsDifference:G2}");
             AnsiConsole.MarkupLine("[bold]full tick[/] (guard, features, model, decode, FK: BatchPosePredictor.Step against one PosePredictor.Step per avatar)");
             AnsiConsole.Write(ticks);
+            if (r.Network.Count > 0)
+            {
+                var network = new Table().AddColumn("network (50 Hz sender)");
+                foreach (var d in r.Network[0].DelaysMs) network.AddColumn($"delay {d:0} ms");
+                foreach (var row in r.Network)
+                    network.AddRow(new[] { row.Network }.Concat(row.LostPercent.Select((l, i) => $"{l:0.0} % / {row.LatePercent[i]:0.0} %")).ToArray());
+                AnsiConsole.MarkupLine("[bold]network buffer[/] (ticks played as lost tracking / samples dropped late)");
+                AnsiConsole.Write(network);
+            }
             var w = r.WarmUp;
             if (w != null)
                 AnsiConsole.MarkupLine($"warm-up ({Markup.Escape(w.Data)}, {w.Joins} joins): an avatar joining from zero state is within 1 cm of a warmed-up run after " +

@@ -88,6 +88,10 @@ namespace TemporalIK.Tests.Tools
             }
             Assert.That(r.WarmUp.Joins, Is.GreaterThan(0));
             Assert.That(r.WarmUp.Data, Is.EqualTo("synthetic walk"));
+            Assert.That(r.Network, Has.Count.EqualTo(4));
+            int delay80 = Array.IndexOf(r.Network[0].DelaysMs, 80.0);
+            Assert.That(r.Network[0].LostPercent[delay80], Is.EqualTo(0), "80 ms absorbs 0-30 ms of jitter at 50 Hz");
+            Assert.That(r.Network[0].LostPercent[0], Is.GreaterThan(50), "20 ms (one sample interval) absorbs nothing");
         }
 
         [Test]

@@ -39,8 +39,8 @@ namespace TemporalIK.Inference.Batching
 
         /// <summary>
         /// The defaults: a 0.5 s hold and a 0.5 s fade at 50 Hz (25 + 25 ticks: measured with the shipped 2 x 128 model
-        /// on cmu-val, an avatar joining from zero state is within 1 cm of a warmed-up one after 25 ticks in half the
-        /// joins and 42 in nine of ten; see Documentation~/multiplayer.md), smoothing as the single-avatar driver
+        /// on cmu-val, an avatar joining from zero state is within 1 cm of a warmed-up one after 27 ticks in half the
+        /// joins and 49 in nine of ten; see Documentation~/multiplayer.md), smoothing as the single-avatar driver
         /// (1.5 Hz, 0.5), an 80 ms network delay, 0.25 s longest gap, 64 samples.
         /// </summary>
         public static AvatarSettings Default => new AvatarSettings
