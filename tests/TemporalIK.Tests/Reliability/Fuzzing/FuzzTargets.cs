@@ -35,15 +35,31 @@ namespace TemporalIK.Tests.Reliability.Fuzzing
         const long k_FixedAllowance = 8L << 20;
         const long k_PerInputByte = 256;
 
-        /// <summary>BVH bytes through <see cref="BvhReader.Read(Stream, string)"/>.</summary>
+        /// <summary>
+        /// BVH bytes through <see cref="BvhReader.Read(Stream, string)"/>, twice: from a seekable stream, and from one that
+        /// cannot tell its length and hands out at most 7 bytes a read (other buffer sizes, boundaries and capacity bounds).
+        /// Both must give the same document, or the same error at the same line and column.
+        /// </summary>
         public static void Bvh(byte[] data)
         {
             long before = GC.GetAllocatedBytesForCurrentThread();
+            var (document, error) = ReadBvh(new MemoryStream(data, false));
+            var (trickled, trickledError) = ReadBvh(new TrickleStream(data, 7));
+            if (error != null || trickledError != null)
+                Require(error?.Message == trickledError?.Message, $"a trickled stream is refused alike ('{error?.Message}' / '{trickledError?.Message}')", error ?? trickledError);
+            else
+                Require(SameDocument(document, trickled), "a trickled stream reads to the same document", null);
+            // Both reads: twice the allowance.
+            CheckAllocation(before, 2 * data.Length);
+        }
+
+        static (BvhDocument, BvhException) ReadBvh(Stream stream)
+        {
             try
             {
-                using var stream = new MemoryStream(data, false);
                 var document = BvhReader.Read(stream, SourceName);
                 CheckDocument(document);
+                return (document, null);
             }
             catch (BvhException e)
             {
@@ -51,8 +67,54 @@ namespace TemporalIK.Tests.Reliability.Fuzzing
                 Require(e.Line >= 1 && e.Column >= 1, $"BvhException has a 1-based line and column (got {e.Line}, {e.Column})", e);
                 Require(e.Message.StartsWith(SourceName + "(", StringComparison.Ordinal), "the message starts with source(line,column)", e);
                 Require(!string.IsNullOrEmpty(e.Expected) && !string.IsNullOrEmpty(e.Found), "the message says what was expected and found", e);
+                return (null, e);
             }
-            CheckAllocation(before, data.Length);
+        }
+
+        static bool SameDocument(BvhDocument a, BvhDocument b)
+        {
+            if (a.Joints.Count != b.Joints.Count || a.ChannelCount != b.ChannelCount || a.FrameCount != b.FrameCount || a.FrameTime != b.FrameTime) return false;
+            for (int j = 0; j < a.Joints.Count; j++)
+            {
+                BvhJoint x = a.Joints[j], y = b.Joints[j];
+                if (x.Name != y.Name || x.Offset != y.Offset || x.IsEndSite != y.IsEndSite || (x.Parent?.Index ?? -1) != (y.Parent?.Index ?? -1)
+                    || string.Join(",", x.Channels) != string.Join(",", y.Channels)) return false;
+            }
+            for (int i = 0; i < a.Motion.Length; i++)
+                if (BitConverter.SingleToInt32Bits(a.Motion[i]) != BitConverter.SingleToInt32Bits(b.Motion[i])) return false;
+            return true;
+        }
+
+        /// <summary>A stream that cannot seek or tell its length and returns at most a few bytes a read, as a slow pipe.</summary>
+        sealed class TrickleStream : Stream
+        {
+            readonly byte[] m_Data;
+            readonly int m_Chunk;
+            int m_Position;
+
+            public TrickleStream(byte[] data, int chunk)
+            {
+                m_Data = data;
+                m_Chunk = chunk;
+            }
+
+            public override bool CanRead => true;
+            public override bool CanSeek => false;
+            public override bool CanWrite => false;
+            public override long Length => throw new NotSupportedException();
+            public override long Position { get => throw new NotSupportedException(); set => throw new NotSupportedException(); }
+            public override void Flush() { }
+            public override long Seek(long offset, SeekOrigin origin) => throw new NotSupportedException();
+            public override void SetLength(long value) => throw new NotSupportedException();
+            public override void Write(byte[] buffer, int offset, int count) => throw new NotSupportedException();
+
+            public override int Read(byte[] buffer, int offset, int count)
+            {
+                int n = Math.Min(Math.Min(count, m_Chunk), m_Data.Length - m_Position);
+                Array.Copy(m_Data, m_Position, buffer, offset, n);
+                m_Position += n;
+                return n;
+            }
         }
 
         /// <summary>Tracker recording CSV bytes (UTF-8) through <see cref="TrackerRecording.Read(TextReader, string)"/>.</summary>
