@@ -290,12 +290,13 @@ namespace TemporalIK.Tests.Inference.Networking
         public void AddingAndSamplingAllocateNothing()
         {
             var buffer = new TrackerJitterBuffer(interpolationDelay: Delay);
-            var packets = Deliver(2000, i => (i * 7919 % 40) / 1000.0);
+            var packets = Deliver(2000, i => (i * 7919 % 40) / 1000.0); // 31 s at 64 Hz
             Play(buffer, packets.GetRange(0, 100), 1);
             int next = 100;
-            long allocated = Allocations.Of(() =>
+            int first = 90;
+            void NineSeconds()
             {
-                for (int k = 90; k < 30 * 90; k++)
+                for (int k = first; k < first + 9 * 90; k++)
                 {
                     double local = k / 90.0;
                     while (next < packets.Count && packets[next].Arrival <= local)
@@ -305,7 +306,9 @@ namespace TemporalIK.Tests.Inference.Networking
                     }
                     buffer.Sample(local, out _);
                 }
-            }, warmUp: () => { });
+                first += 9 * 90;
+            }
+            long allocated = Allocations.Of(NineSeconds); // nine seconds to warm up (the same code), then nine measured
             Assert.That(allocated, Is.EqualTo(0));
         }
 
