@@ -93,6 +93,8 @@ namespace TemporalIK.Tests.Reliability.Soak
             float worstDistanceAfter = 0, maxCell = 0, maxCellFirstTenth = 0, maxCellLastTenth = 0, maxHidden = 0;
             var recovery = new int[schedule.Count];
             long allocatedStart = 0, samplingAllocated = 0, rssStart = 0, rssMax = 0;
+            var rssSamples = new long[12];
+            int rssCount = 0;
             int gen0 = 0, gen1 = 0, gen2 = 0;
             var clock = new Stopwatch();
             int fault = 0, lastAbove = -1;
@@ -105,6 +107,7 @@ namespace TemporalIK.Tests.Reliability.Soak
                     GC.WaitForPendingFinalizers();
                     GC.Collect();
                     rssStart = rssMax = Rss();
+                    rssSamples[rssCount++] = rssStart;
                     gen0 = GC.CollectionCount(0);
                     gen1 = GC.CollectionCount(1);
                     gen2 = GC.CollectionCount(2);
@@ -114,7 +117,9 @@ namespace TemporalIK.Tests.Reliability.Soak
                 else if (tick > WarmUpTicks && tick % 18_000 == 0)
                 {
                     long before = GC.GetAllocatedBytesForCurrentThread();
-                    rssMax = Math.Max(rssMax, Rss());
+                    long rss = Rss();
+                    rssMax = Math.Max(rssMax, rss);
+                    if (rssCount < rssSamples.Length) rssSamples[rssCount++] = rss;
                     samplingAllocated += GC.GetAllocatedBytesForCurrentThread() - before;
                 }
 
@@ -175,6 +180,7 @@ namespace TemporalIK.Tests.Reliability.Soak
             TestContext.Out.WriteLine($"recovery to {RecoveredMetres * 100} cm of the clean pose: worst {worstRecovery} ticks ({worstRecovery * period:F2} s, fault {worstFault} {(worstFault >= 0 ? schedule.Kind[worstFault].ToString() : "")}); worst by kind: {string.Join(", ", Array.ConvertAll(Enum.GetNames(typeof(FaultKind)), k => $"{k} {worstByKind[(int)Enum.Parse(typeof(FaultKind), k)]}"))}; largest distance 1 s after a fault {worstDistanceAfter * 100:F2} cm");
             TestContext.Out.WriteLine($"non-finite poses {nonFinite}; state max |c| {maxCell:F3} (first tenth {maxCellFirstTenth:F3}, last tenth {maxCellLastTenth:F3}), max |h| {maxHidden:F3}");
             TestContext.Out.WriteLine($"after warm-up: {allocated} bytes allocated on the stepping thread, GCs gen0 {gcs0} gen1 {gcs1} gen2 {gcs2}; RSS {rssStart / 1e6:F1} MB at start, {rssEnd / 1e6:F1} MB at end, {rssMax / 1e6:F1} MB max");
+            TestContext.Out.WriteLine($"RSS every 6 min of input (MB): {string.Join(" ", Array.ConvertAll(rssSamples[..rssCount], r => (r / 1e6).ToString("F1")))} {rssEnd / 1e6:F1}");
 
             Assert.That(nonFinite, Is.Zero, $"non-finite poses (first at tick {firstNonFinite})");
             Assert.That(unrecovered, Is.Zero, $"faults after which the pose took more than {RecoveryLimitTicks} ticks to come within {RecoveredMetres} m of the clean run (worst: {worstRecovery} ticks, fault {worstFault})");
@@ -184,6 +190,8 @@ namespace TemporalIK.Tests.Reliability.Soak
             Assert.That(gcs2, Is.Zero, "gen2 collections after warm-up");
             Assert.That(gcs0, Is.LessThanOrEqualTo(1), "gen0 collections after warm-up (other threads of the test host may cause one)");
             Assert.That(rssEnd - rssStart, Is.LessThan(32L << 20), "resident memory growth over the run");
+            // Native warm-up (JIT tiers, ONNX Runtime's first allocations) settles within the first tenth; flat after it.
+            if (rssCount > 1) Assert.That(rssEnd - rssSamples[1], Is.LessThan(8L << 20), "resident memory growth after the first tenth of the run");
         }
 
         [Test]
