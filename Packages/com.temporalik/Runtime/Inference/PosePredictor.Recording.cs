@@ -89,7 +89,7 @@ namespace TemporalIK.Inference
             var rotations = new Quaternion[ticks * joints];
             tracking = new DeviceTracking[ticks];
 
-            var cursor = new SampleCursor(this, guard, samples, maxInterpolationGap);
+            var cursor = new RecordingCursor(guard, m_Calibration, samples, maxInterpolationGap);
             for (int first = 0; first < ticks; first += chunk)
             {
                 int n = Math.Min(chunk, ticks - first);
@@ -135,68 +135,6 @@ namespace TemporalIK.Inference
                                                 "times must not go backwards (sort the samples or fix the recording's clock)", nameof(samples));
                 previous = t;
             }
-        }
-
-        /// <summary>Walks the samples in order through the guard and the calibration, and interpolates ticks between them.</summary>
-        struct SampleCursor
-        {
-            readonly PosePredictor m_Owner;
-            readonly TrackerInputGuard m_Guard;
-            readonly IReadOnlyList<TrackerFrame> m_Samples;
-            readonly double m_MaxGap;
-            int m_Next;
-            TrackerFrame m_A, m_B;
-            DeviceTracking m_StatusA, m_StatusB;
-
-            public SampleCursor(PosePredictor owner, TrackerInputGuard guard, IReadOnlyList<TrackerFrame> samples, double maxGap)
-            {
-                m_Owner = owner;
-                m_Guard = guard;
-                m_Samples = samples;
-                m_MaxGap = maxGap;
-                m_Next = 1;
-                Prepare(owner, guard, samples[0], out m_A, out m_StatusA);
-                m_B = m_A;
-                m_StatusB = m_StatusA;
-            }
-
-            public void At(double time, out TrackerFrame frame, out DeviceTracking status)
-            {
-                // Advance until B is the first sample at or after the tick (or the last sample).
-                while (m_B.Time < time && m_Next < m_Samples.Count)
-                {
-                    m_A = m_B;
-                    m_StatusA = m_StatusB;
-                    Prepare(m_Owner, m_Guard, m_Samples[m_Next++], out m_B, out m_StatusB);
-                }
-                // Same-time samples: the later wins.
-                while (m_Next < m_Samples.Count && m_Samples[m_Next].Time == m_B.Time)
-                    Prepare(m_Owner, m_Guard, m_Samples[m_Next++], out m_B, out m_StatusB);
-
-                double gap = m_B.Time - m_A.Time;
-                if (time >= m_B.Time || gap <= 0)
-                {
-                    frame = m_B;
-                    frame.Time = time;
-                    status = m_StatusB;
-                }
-                else if (gap > m_MaxGap)
-                {
-                    frame = m_A;
-                    frame.Time = time;
-                    status = m_StatusA;
-                    for (int d = 0; d < 3; d++)
-                        if (status[(TrackerDevice)d] == TrackingStatus.Tracked) status[(TrackerDevice)d] = TrackingStatus.Held;
-                }
-                else
-                {
-                    TrackerFrameInterpolation.Interpolate(m_A, m_B, (float)((time - m_A.Time) / gap), time, out frame);
-                    status = DeviceTracking.Worst(m_StatusA, m_StatusB);
-                }
-            }
-
-            static void Prepare(PosePredictor owner, TrackerInputGuard guard, in TrackerFrame raw, out TrackerFrame clean, out DeviceTracking status) =>
-                PosePredictor.Prepare(guard, owner.m_Calibration, raw, out clean, out status);
         }
     }
 }

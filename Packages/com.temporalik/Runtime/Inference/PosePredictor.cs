@@ -208,7 +208,7 @@ namespace TemporalIK.Inference
 
         // Guard first, so the offsets always meet finite poses with unit rotations (an offset applied through a
         // rotation of another length would scale it); a held device pose then gives its held joint pose.
-        static void Prepare(TrackerInputGuard guard, BodyCalibration calibration, in TrackerFrame raw, out TrackerFrame clean, out DeviceTracking tracking)
+        internal static void Prepare(TrackerInputGuard guard, BodyCalibration calibration, in TrackerFrame raw, out TrackerFrame clean, out DeviceTracking tracking)
         {
             if (calibration == null)
             {

@@ -2,7 +2,7 @@ using System.Collections.Generic;
 using TemporalIK.Core.Calibration;
 using TemporalIK.Core.Tracking;
 
-namespace TemporalIK.Inference.Batching
+namespace TemporalIK.Inference
 {
     /// <summary>
     /// Walks a recording's samples in order through a guard and a calibration and gives the frame at each tick, with
@@ -71,16 +71,8 @@ namespace TemporalIK.Inference.Batching
             }
         }
 
-        // Guard first, so the offsets always meet finite poses with unit rotations (as PosePredictor does).
-        void Prepare(in TrackerFrame raw, out TrackerFrame clean, out DeviceTracking status)
-        {
-            if (m_Calibration == null)
-            {
-                m_Guard.Apply(raw, out clean, out status);
-                return;
-            }
-            m_Guard.Apply(raw, out var devices, out status);
-            m_Calibration.Apply(devices, out clean);
-        }
+        // Guard first, so the offsets always meet finite poses with unit rotations: the same path as PosePredictor.Step.
+        void Prepare(in TrackerFrame raw, out TrackerFrame clean, out DeviceTracking status) =>
+            PosePredictor.Prepare(m_Guard, m_Calibration, raw, out clean, out status);
     }
 }
