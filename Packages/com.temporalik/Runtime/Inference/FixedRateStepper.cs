@@ -29,27 +29,20 @@ namespace TemporalIK.Inference
     /// </remarks>
     public sealed class FixedRateStepper
     {
-        // Outputs of the last few ticks, oldest first from m_Oldest: enough to show one tick back when the
-        // display time lags the newest sample by up to two ticks.
-        const int k_History = 4;
-
         readonly PosePredictor m_Predictor;
-        readonly CanonicalPose[] m_Outputs = new CanonicalPose[k_History];
-        readonly double[] m_OutputTimes = new double[k_History];
-        readonly DeviceTracking[] m_OutputTracking = new DeviceTracking[k_History];
+        // Outputs of the last few ticks: enough to show one tick back when the display lags the newest sample by up to two ticks.
+        readonly PoseHistory m_Outputs;
         TrackerFrame m_Last;
         DeviceTracking m_LastStatus;
         bool m_HasSample;
         long m_NextTick;
-        int m_Count;   // outputs held, at most k_History
-        int m_Newest;  // index of the newest output
         double m_MaxInterpolationGap = PosePredictor.DefaultMaxInterpolationGap;
         int m_MaxCatchUpTicks = 25;
 
         public FixedRateStepper(PosePredictor predictor)
         {
             m_Predictor = predictor ?? throw new ArgumentNullException(nameof(predictor));
-            for (int i = 0; i < k_History; i++) m_Outputs[i] = new CanonicalPose(predictor.Skeleton);
+            m_Outputs = new PoseHistory(predictor.Skeleton);
         }
 
         /// <summary>The predictor stepped at its frame rate.</summary>
@@ -93,10 +86,10 @@ namespace TemporalIK.Inference
         public long SkippedTicks { get; private set; }
 
         /// <summary>True once a tick has run, so <see cref="Evaluate"/> has a pose to give.</summary>
-        public bool HasPose => m_Count > 0;
+        public bool HasPose => m_Outputs.HasPose;
 
         /// <summary>Time of the latest tick output (NaN before the first).</summary>
-        public double LatestTickTime => m_Count > 0 ? m_OutputTimes[m_Newest] : double.NaN;
+        public double LatestTickTime => m_Outputs.LatestTime;
 
         /// <summary>
         /// Takes one sample of the devices (device poses in runtime space, its time in the clock display times use)
@@ -180,35 +173,7 @@ namespace TemporalIK.Inference
         public bool Evaluate(double displayTime, CanonicalPose pose, out DeviceTracking tracking)
         {
             if (pose == null) throw new ArgumentNullException(nameof(pose));
-            tracking = default;
-            if (m_Count == 0) return false;
-            if (!ReferenceEquals(pose.Skeleton, m_Predictor.Skeleton)) pose.Skeleton = m_Predictor.Skeleton;
-            double shown = displayTime - AddedLatency;
-
-            // From the newest back: the first output at or before the shown time, and the one after it.
-            int after = m_Newest;
-            int before = m_Newest;
-            for (int n = 1; n < m_Count && m_OutputTimes[before] > shown; n++)
-            {
-                after = before;
-                before = (before + k_History - 1) % k_History;
-            }
-            double t0 = m_OutputTimes[before], t1 = m_OutputTimes[after];
-            float alpha = t1 > t0 ? (float)Math.Max(0, Math.Min(1, (shown - t0) / (t1 - t0))) : shown < t0 ? 0f : 1f;
-            var a = m_Outputs[before];
-            var b = m_Outputs[after];
-            tracking = alpha < 0.5f ? m_OutputTracking[before] : m_OutputTracking[after];
-            if (alpha <= 0f || alpha >= 1f)
-            {
-                PosePredictor.CopyPose(alpha <= 0f ? a : b, pose);
-                return true;
-            }
-            pose.RootPosition = Vector3.Lerp(a.RootPosition, b.RootPosition, alpha);
-            var into = pose.LocalRotations;
-            for (int j = 0; j < into.Length; j++)
-                into[j] = Quaternion.Normalize(Quaternion.Slerp(a.LocalRotations[j], b.LocalRotations[j], alpha));
-            pose.ComputeGlobals();
-            return true;
+            return m_Outputs.Evaluate(displayTime - AddedLatency, pose, out tracking);
         }
 
         /// <summary>The body at the display time (see <see cref="Evaluate(double, CanonicalPose, out DeviceTracking)"/>).</summary>
@@ -219,7 +184,7 @@ namespace TemporalIK.Inference
         {
             m_Predictor.Reset();
             m_HasSample = false;
-            m_Count = 0;
+            m_Outputs.Clear();
             Ticks = 0;
             DroppedSamples = 0;
             SkippedTicks = 0;
@@ -229,13 +194,7 @@ namespace TemporalIK.Inference
         {
             m_Predictor.StepPrepared(input, status);
             Ticks++;
-            m_Newest = (m_Newest + 1) % k_History;
-            if (m_Count < k_History) m_Count++;
-            var output = m_Outputs[m_Newest];
-            if (!ReferenceEquals(output.Skeleton, m_Predictor.Skeleton)) output.Skeleton = m_Predictor.Skeleton;
-            PosePredictor.CopyPose(m_Predictor.Pose, output);
-            m_OutputTimes[m_Newest] = tickTime;
-            m_OutputTracking[m_Newest] = status;
+            m_Outputs.Push(m_Predictor.Pose, m_Predictor.Skeleton, tickTime, status);
         }
     }
 }

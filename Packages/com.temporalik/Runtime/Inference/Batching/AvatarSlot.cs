@@ -28,7 +28,6 @@ namespace TemporalIK.Inference.Batching
     /// </remarks>
     public sealed class AvatarSlot
     {
-        const int k_History = 4;
         const int k_Joints = CanonicalSkeleton.JointCount;
 
         readonly BatchPosePredictor m_Owner;
@@ -39,11 +38,7 @@ namespace TemporalIK.Inference.Batching
         readonly CanonicalPose m_Decoded;
         readonly CanonicalPose m_Prediction;
         readonly CanonicalPose m_Shown;
-        readonly CanonicalPose[] m_History = new CanonicalPose[k_History];
-        readonly double[] m_HistoryTimes = new double[k_History];
-        readonly DeviceTracking[] m_HistoryTracking = new DeviceTracking[k_History];
-        int m_HistoryCount;
-        int m_Newest;
+        readonly PoseHistory m_History;
 
         BodyCalibration m_Calibration;
         float m_BodySize;
@@ -73,7 +68,7 @@ namespace TemporalIK.Inference.Batching
             m_Decoded = new CanonicalPose(referenceSkeleton);
             m_Prediction = new CanonicalPose(referenceSkeleton);
             m_Shown = new CanonicalPose(referenceSkeleton);
-            for (int i = 0; i < k_History; i++) m_History[i] = new CanonicalPose(referenceSkeleton);
+            m_History = new PoseHistory(referenceSkeleton);
             m_RestHeadFromHips = RestHeadFromHips(referenceSkeleton);
         }
 
@@ -175,10 +170,10 @@ namespace TemporalIK.Inference.Batching
         public TrackerJitterBuffer Buffer => m_Buffer;
 
         /// <summary>True once a tick has run, so <see cref="Evaluate"/> has a pose to give.</summary>
-        public bool HasPose => m_HistoryCount > 0;
+        public bool HasPose => m_History.HasPose;
 
         /// <summary>Time of the latest tick, in the clock the predictor was stepped with (NaN before the first).</summary>
-        public double LatestTickTime => m_HistoryCount > 0 ? m_HistoryTimes[m_Newest] : double.NaN;
+        public double LatestTickTime => m_History.LatestTime;
 
         /// <summary>
         /// The device sample for the next tick (device poses in runtime space; the calibration's offsets turn them
@@ -224,34 +219,7 @@ namespace TemporalIK.Inference.Batching
         public bool Evaluate(double displayTime, CanonicalPose pose, out DeviceTracking tracking)
         {
             if (pose == null) throw new ArgumentNullException(nameof(pose));
-            tracking = default;
-            if (m_HistoryCount == 0) return false;
-            var newest = m_History[m_Newest];
-            if (!ReferenceEquals(pose.Skeleton, newest.Skeleton)) pose.Skeleton = newest.Skeleton;
-            double shown = displayTime - m_Owner.TickPeriod;
-
-            int after = m_Newest, before = m_Newest;
-            for (int n = 1; n < m_HistoryCount && m_HistoryTimes[before] > shown; n++)
-            {
-                after = before;
-                before = (before + k_History - 1) % k_History;
-            }
-            double t0 = m_HistoryTimes[before], t1 = m_HistoryTimes[after];
-            float alpha = t1 > t0 ? (float)Math.Max(0, Math.Min(1, (shown - t0) / (t1 - t0))) : shown < t0 ? 0f : 1f;
-            var a = m_History[before];
-            var b = m_History[after];
-            tracking = alpha < 0.5f ? m_HistoryTracking[before] : m_HistoryTracking[after];
-            if (alpha <= 0f || alpha >= 1f || !ReferenceEquals(a.Skeleton, b.Skeleton))
-            {
-                PosePredictor.CopyPose(alpha < 0.5f ? a : b, pose);
-                return true;
-            }
-            pose.RootPosition = Vector3.Lerp(a.RootPosition, b.RootPosition, alpha);
-            var into = pose.LocalRotations;
-            for (int j = 0; j < k_Joints; j++)
-                into[j] = Quaternion.Normalize(Quaternion.Slerp(a.LocalRotations[j], b.LocalRotations[j], alpha));
-            pose.ComputeGlobals();
-            return true;
+            return m_History.Evaluate(displayTime - m_Owner.TickPeriod, pose, out tracking);
         }
 
         /// <summary>The shown pose at a display time (see <see cref="Evaluate(double, CanonicalPose, out DeviceTracking)"/>).</summary>
@@ -400,13 +368,7 @@ namespace TemporalIK.Inference.Batching
                 shown.ComputeGlobals();
             }
 
-            m_Newest = (m_Newest + 1) % k_History;
-            if (m_HistoryCount < k_History) m_HistoryCount++;
-            var kept = m_History[m_Newest];
-            if (!ReferenceEquals(kept.Skeleton, m_Skeleton)) kept.Skeleton = m_Skeleton;
-            PosePredictor.CopyPose(shown, kept);
-            m_HistoryTimes[m_Newest] = tickTime;
-            m_HistoryTracking[m_Newest] = Tracking;
+            m_History.Push(shown, m_Skeleton, tickTime, Tracking);
         }
 
         void ResetMotion()
@@ -420,7 +382,7 @@ namespace TemporalIK.Inference.Batching
             ModelFaults = 0;
             Tracking = default;
             WarmUpWeight = 0f;
-            m_HistoryCount = 0;
+            m_History.Clear();
             m_LastInputTime = 0;
             ResetPose(m_Prediction);
             ResetPose(m_Shown);
