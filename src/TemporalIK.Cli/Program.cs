@@ -1,6 +1,10 @@
+using System;
 using System.CommandLine;
 using System.Globalization;
+using System.IO;
 using TemporalIK.Cli.Commands;
+using TemporalIK.Core.Calibration;
+using TemporalIK.Inference;
 
 namespace TemporalIK.Cli
 {
@@ -11,8 +15,30 @@ namespace TemporalIK.Cli
         {
             CultureInfo.DefaultThreadCurrentCulture = CultureInfo.InvariantCulture;
             CultureInfo.CurrentCulture = CultureInfo.InvariantCulture;
-            return BuildRoot().Parse(args).Invoke();
+            return Run(args, Console.Error);
         }
+
+        /// <summary>
+        /// Runs a command line. Bad input (a missing or unreadable file, malformed BVH, CSV or JSON, a model the runtime
+        /// refuses, an invalid argument) ends with one line naming it on <paramref name="errors"/> and exit code 2,
+        /// not a stack trace; anything else is a bug and keeps its stack trace.
+        /// </summary>
+        public static int Run(string[] args, TextWriter errors)
+        {
+            try
+            {
+                return BuildRoot().Parse(args).Invoke(new InvocationConfiguration { EnableDefaultExceptionHandler = false });
+            }
+            catch (Exception e) when (IsInputError(e))
+            {
+                errors.WriteLine("error: " + e.Message);
+                return 2;
+            }
+        }
+
+        static bool IsInputError(Exception e) =>
+            e is IOException || e is UnauthorizedAccessException || e is FormatException || e is ArgumentException
+            || e is ModelException || e is CalibrationException || e is InvalidDataException;
 
         public static RootCommand BuildRoot()
         {

@@ -23,6 +23,8 @@ class Config:
     input_noise: float = 0.0    # std of gaussian noise on normalised inputs
     translation: float = 2.0    # online x/z shift, uniform in [-t, t] (units of the worldXZ columns)
     loss_weights: dict = dataclasses.field(default_factory=dict)  # output entry name or "kind:K" -> weight
+    position_loss: float = 0.0  # weight of the joint position loss (needs the data set's positionMap); 0 = off
+    position_scale: float = 0.05  # body sizes that count as one unit of position error (0.05: ~8 cm)
     patience: int = 10          # early stopping: epochs without a better validation loss
     max_epochs: int = 1000
     minutes: float = 25.0       # training wall-clock budget (export and loading excluded)

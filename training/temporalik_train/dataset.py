@@ -93,6 +93,7 @@ class DataSet:
         if len(self.x) != len(self.y):
             raise DataSetError(f"{self.directory}: x.npy has {len(self.x)} frames but y.npy has {len(self.y)}")
         self.sequences = self._check_sequences(d["sequences"])
+        self.position_map = self._position_map(d.get("positionMap"))
 
     @property
     def frames(self):
@@ -119,6 +120,25 @@ class DataSet:
             if end != size:
                 raise DataSetError(f"{self.json_path}: features.{side} covers {end} columns but "
                                    f"{side}Size is {size}")
+
+    def _position_map(self, value):
+        """The C# builder's linear map from outputs to joint positions (dense [rows, outputSize]), or None."""
+        if value is None:
+            return None
+        where = f"{self.json_path}: positionMap"
+        try:
+            rows, cols = (int(v) for v in value["shape"])
+            r, c, v = (np.asarray(value[k]) for k in ("rows", "columns", "values"))
+        except (KeyError, TypeError, ValueError) as e:
+            raise DataSetError(f"{where} must hold shape [rows, columns] and equal-length rows, columns, values ({e})") from None
+        if cols != self.output_size or rows % 3 or not (len(r) == len(c) == len(v)):
+            raise DataSetError(f"{where}: shape {[rows, cols]} with {len(r)}/{len(c)}/{len(v)} entries; expected "
+                               f"[3 x joints, {self.output_size}] and as many rows, columns and values")
+        if len(r) and (r.min() < 0 or r.max() >= rows or c.min() < 0 or c.max() >= cols):
+            raise DataSetError(f"{where}: an entry lies outside the shape {[rows, cols]}")
+        m = np.zeros((rows, cols), dtype=np.float32)
+        np.add.at(m, (r.astype(np.int64), c.astype(np.int64)), v.astype(np.float32))
+        return m
 
     def _load_array(self, relative, columns, size_key):
         path = os.path.join(self.directory, relative)

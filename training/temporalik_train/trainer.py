@@ -87,8 +87,28 @@ def masked_loss(pred, target, mask, weights=None):
     return (err * mask).sum() / mask.sum().clamp_min(1.0)
 
 
+class PositionLoss:
+    """Squared joint position error, mean over joints, in units of `scale` body sizes: the positions come from the
+    data set's positionMap (computed by the C# layout), applied to the de-normalised output error."""
+
+    def __init__(self, position_map, y_std, scale):
+        self.map_t = torch.from_numpy(position_map).t().contiguous()   # [F_out, 3 * joints]
+        self.y_std = torch.as_tensor(y_std)
+        self.scale = float(scale)
+
+    def per_frame(self, pred_n, target_n):
+        """[batch, seq] mean squared joint distance / scale^2, and the mean joint distance in body sizes."""
+        p = ((pred_n - target_n) * self.y_std) @ self.map_t
+        d2 = (p.reshape(*p.shape[:-1], -1, 3) ** 2).sum(-1)
+        return d2.mean(-1) / self.scale ** 2, d2.sqrt().mean(-1)
+
+    def __call__(self, pred_n, target_n, mask):
+        err, _ = self.per_frame(pred_n, target_n)
+        return (err * mask).sum() / mask.sum().clamp_min(1.0)
+
+
 @torch.no_grad()
-def validate_windows(net, dataset, cfg):
+def validate_windows(net, dataset, cfg, positions=None):
     """Loss on fixed windows (stride = loss window), as training computes it but without augmentation."""
     net.eval()
     starts = dataset.window_starts(cfg.burnin + cfg.window, stride=cfg.window)
@@ -99,19 +119,23 @@ def validate_windows(net, dataset, cfg):
     for i in range(0, len(starts), cfg.batch):
         x, y, m = batcher(starts[i:i + cfg.batch])
         pred, _, _ = net.core(net.normalise_x(x))
-        err = ((pred - net.normalise_y(y)) ** 2).mean(-1)
+        yn = net.normalise_y(y)
+        err = ((pred - yn) ** 2).mean(-1)
+        if positions is not None:
+            err = err + cfg.position_loss * positions.per_frame(pred, yn)[0]
         total += float((err * m).sum())
         count += float(m.sum())
     return total / count
 
 
 @torch.no_grad()
-def validate_sequences(net, dataset, max_batch=64):
+def validate_sequences(net, dataset, max_batch=64, positions=None, position_weight=0.0):
     """Loss over whole recordings run from zero state, frame after frame: what the runtime does with carried state.
-    Sequences are padded at their end (causal, so padding never changes valid outputs)."""
+    Sequences are padded at their end (causal, so padding never changes valid outputs). With `positions`, returns
+    (loss including the weighted position term, mean joint position error in body sizes)."""
     net.eval()
     order = sorted(range(len(dataset.sequences)), key=lambda i: -dataset.sequences[i][1])
-    total, count = 0.0, 0
+    total, count, distance = 0.0, 0, 0.0
     for b in range(0, len(order), max_batch):
         group = [dataset.sequences[i] for i in order[b:b + max_batch]]
         longest = group[0][1]
@@ -121,10 +145,15 @@ def validate_sequences(net, dataset, max_batch=64):
         for j, (s, n) in enumerate(group):
             x[j, :n], y[j, :n], m[j, :n] = dataset.x[s:s + n], dataset.y[s:s + n], 1.0
         pred, _, _ = net.core(net.normalise_x(torch.from_numpy(x)))
-        err = ((pred - net.normalise_y(torch.from_numpy(y))) ** 2).mean(-1)
-        total += float((err * torch.from_numpy(m)).sum())
+        yn, mt = net.normalise_y(torch.from_numpy(y)), torch.from_numpy(m)
+        err = ((pred - yn) ** 2).mean(-1)
+        if positions is not None:
+            squared, dist = positions.per_frame(pred, yn)
+            err = err + position_weight * squared
+            distance += float((dist * mt).sum())
+        total += float((err * mt).sum())
         count += int(m.sum())
-    return total / count
+    return (total / count, distance / count) if positions is not None else total / count
 
 
 def unique_names(datasets):
@@ -209,6 +238,12 @@ def train(args):
                                                         min_lr=cfg.min_lr)
              if cfg.lr_schedule == "plateau" else None)
     weights = column_weights(train_ds.features, cfg.loss_weights) if cfg.loss_weights else None
+    positions = None
+    if cfg.position_loss > 0:
+        if train_ds.position_map is None:
+            raise SystemExit(f"{train_ds.json_path}: position_loss needs a positionMap (a head-aligned data set built by "
+                             "`temporalik dataset build` of this version)")
+        positions = PositionLoss(train_ds.position_map, stats[3], cfg.position_scale)
 
     sampler = DistributedSampler(Starts(starts), num_replicas=ddp.world, rank=ddp.rank, shuffle=True,
                                  seed=args.seed, drop_last=True)
@@ -248,7 +283,7 @@ def train(args):
 
     csv_path = os.path.join(args.out, "log.csv")
     fields = ["epoch", "seconds", "val_seconds", "elapsed", "lr", "train"] + \
-        [f"{n}/{k}" for n in val_names for k in ("windows", "sequences")] + ["val"]
+        [f"{n}/{k}" for n in val_names for k in ("windows", "sequences") + (("positions",) if positions else ())] + ["val"]
     if ddp.main and not (args.resume and os.path.isfile(csv_path)):
         with open(csv_path, "w", newline="") as f:
             csv.writer(f).writerow(fields)
@@ -270,7 +305,10 @@ def train(args):
             if cfg.input_noise > 0:
                 xn = xn + cfg.input_noise * torch.randn(xn.shape, generator=noise_gen)
             pred, _, _ = model(xn)
-            loss = masked_loss(pred, net.normalise_y(y), m, weights)
+            yn = net.normalise_y(y)
+            loss = masked_loss(pred, yn, m, weights)
+            if positions is not None:
+                loss = loss + cfg.position_loss * positions(pred, yn, m)
             opt.zero_grad(set_to_none=True)
             loss.backward()
             if cfg.grad_clip > 0:
@@ -286,8 +324,12 @@ def train(args):
         if ddp.main:
             seq_losses = []
             for name, v in zip(val_names, val_sets):
-                row[f"{name}/windows"] = validate_windows(net, v, cfg)
-                row[f"{name}/sequences"] = validate_sequences(net, v)
+                row[f"{name}/windows"] = validate_windows(net, v, cfg, positions)
+                if positions is not None:
+                    row[f"{name}/sequences"], row[f"{name}/positions"] = validate_sequences(
+                        net, v, positions=positions, position_weight=cfg.position_loss)
+                else:
+                    row[f"{name}/sequences"] = validate_sequences(net, v)
                 seq_losses.append(row[f"{name}/sequences"])
             criterion = float(np.mean(seq_losses)) if seq_losses else train_loss
         val_seconds = time.time() - t_val
@@ -303,7 +345,8 @@ def train(args):
             history.append(row)
             with open(csv_path, "a", newline="") as f:
                 csv.writer(f).writerow([f"{row[k]:.6g}" if isinstance(row[k], float) else row[k] for k in fields])
-            vals = "  ".join(f"{nm} {row[nm + '/windows']:.4f}/{row[nm + '/sequences']:.4f}" for nm in val_names)
+            vals = "  ".join(f"{nm} {row[nm + '/windows']:.4f}/{row[nm + '/sequences']:.4f}"
+                             + (f" ({100 * row[nm + '/positions']:.2f}% of body)" if positions else "") for nm in val_names)
             log(f"epoch {epoch:3d}  train {train_loss:.4f}  val(win/seq) {vals}  lr {row['lr']:.2g}  "
                 f"{last_epoch_seconds:5.1f} s (val {val_seconds:.1f})  total {elapsed / 60:5.1f} min{'  *' if improved else ''}",
                 flush=True)
@@ -341,9 +384,12 @@ def train(args):
             "bestEpoch": best_epoch,
             "stopped": stop_reason,
             "losses": {
-                "space": "mean squared error of the normalised output encoding",
+                "space": "mean squared error of the normalised output encoding"
+                         + (f", plus {cfg.position_loss:g} x mean squared joint position error in units of "
+                            f"{cfg.position_scale:g} body sizes" if positions else ""),
                 "train": best_row["train"],
-                "val": {nm: {"windows": best_row[nm + "/windows"], "sequences": best_row[nm + "/sequences"]}
+                "val": {nm: dict({"windows": best_row[nm + "/windows"], "sequences": best_row[nm + "/sequences"]},
+                                 **({"positionError": best_row[nm + "/positions"]} if positions else {}))
                         for nm in val_names},
             },
             "seconds": round(seconds, 1),

@@ -27,7 +27,7 @@ from temporalik_train import configs  # noqa: E402
 from temporalik_train.dataset import DataSet, DataSetError, WorldXZ, merged, normalisation  # noqa: E402
 from temporalik_train.export import attribution, export_model, verify  # noqa: E402
 from temporalik_train.model import TemporalIKNet  # noqa: E402
-from temporalik_train.trainer import WindowBatcher, cosine_lr  # noqa: E402
+from temporalik_train.trainer import PositionLoss, WindowBatcher, cosine_lr  # noqa: E402
 
 
 def read_json(path):
@@ -163,6 +163,60 @@ class BadDataSets(Fixture):
             d["formatVersion"] = 2
         with self.assertRaisesRegex(DataSetError, "formatVersion 2 is not supported"):
             DataSet(self.copy_with(bump))
+
+
+class Positions(Fixture):
+    @staticmethod
+    def two_joint_map(outputs):
+        """Joint 0 at columns 0..2; joint 1 half of columns 3..5 beyond it (what C# writes for a bone of 0.5)."""
+        m = np.zeros((6, outputs), dtype=np.float32)
+        for a in range(3):
+            m[a, a] = m[3 + a, a] = 1.0
+            m[3 + a, 3 + a] = 0.5
+        return m
+
+    def test_the_position_loss_is_zero_on_the_target_and_scores_joint_distances_off_it(self):
+        y_std = np.full(8, 2.0, dtype=np.float32)
+        loss = PositionLoss(self.two_joint_map(8), y_std, scale=0.1)
+        target = torch.zeros(1, 1, 8)
+        pred = target.clone()
+        squared, distance = loss.per_frame(pred, target)
+        self.assertEqual(float(squared), 0.0)
+        pred[0, 0, 0] = 0.05                       # normalised; raw 0.1: both joints move 0.1 along x
+        pred[0, 0, 4] = 0.1                        # raw 0.2 on the bone's column: joint 1 moves 0.1 along y more
+        squared, distance = loss.per_frame(pred, target)
+        d1 = (0.1 ** 2 + 0.1 ** 2) ** 0.5
+        self.assertAlmostEqual(float(distance), (0.1 + d1) / 2, places=6)
+        self.assertAlmostEqual(float(squared), (0.01 + d1 ** 2) / 2 / 0.01, places=5)
+        mask = torch.ones(1, 1)
+        self.assertAlmostEqual(float(loss(pred, target, mask)), float(squared), places=6)
+
+    def test_the_data_sets_position_map_is_read_dense(self):
+        def add(d):
+            d["positionMap"] = {"shape": [6, 129], "rows": [0, 3, 3], "columns": [0, 0, 5], "values": [1.0, 1.0, 0.25]}
+        ds = DataSet(self.copy_with(add))
+        self.assertEqual(ds.position_map.shape, (6, 129))
+        self.assertEqual(float(ds.position_map[3, 5]), 0.25)
+        self.assertEqual(float(ds.position_map.sum()), 2.25)
+        self.assertIsNone(DataSet(self.dir).position_map)
+
+    def test_a_position_map_that_does_not_fit_the_outputs_is_refused(self):
+        def wrong(d):
+            d["positionMap"] = {"shape": [6, 129], "rows": [6], "columns": [0], "values": [1.0]}
+        with self.assertRaisesRegex(DataSetError, "positionMap: an entry lies outside the shape"):
+            DataSet(self.copy_with(wrong))
+
+        def short(d):
+            d["positionMap"] = {"shape": [6, 100], "rows": [], "columns": [], "values": []}
+        with self.assertRaisesRegex(DataSetError, r"positionMap: shape \[6, 100\]"):
+            DataSet(self.copy_with(short))
+
+    def test_training_with_a_position_loss_needs_the_map(self):
+        r = subprocess.run([sys.executable, "-s", os.path.join(TRAINING, "train.py"), "--smoke", "--set",
+                            "position_loss=1", "--train", self.dir, "--val", self.dir, "--out",
+                            os.path.join(self.tmp.name, "nomap")], capture_output=True, text=True, timeout=120)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("position_loss needs a positionMap", r.stderr)
 
 
 class Network(Fixture):

@@ -1,4 +1,5 @@
 using System;
+using System.Globalization;
 using System.CommandLine;
 using System.IO;
 using System.Linq;
@@ -20,6 +21,15 @@ namespace TemporalIK.Cli.Commands
             return dataset;
         }
 
+        static (float, float) ParseRange(string option, string text, string example)
+        {
+            var range = text.Split(':');
+            if (range.Length != 2 || !float.TryParse(range[0], NumberStyles.Float, CultureInfo.InvariantCulture, out float lo)
+                || !float.TryParse(range[1], NumberStyles.Float, CultureInfo.InvariantCulture, out float hi))
+                throw new ArgumentException($"{option} expects MIN:MAX, e.g. {example}, found '{text}'");
+            return (lo, hi);
+        }
+
         static Command CreateBuild()
         {
             var inputs = new Argument<string[]>("inputs") { Description = "BVH folders (searched recursively) or files", Arity = ArgumentArity.OneOrMore };
@@ -32,6 +42,7 @@ namespace TemporalIK.Cli.Commands
             features.AcceptOnlyFromAmong(FeatureSetFactory.Names.ToArray());
             var offsets = new Option<string>("--device-offsets") { Description = "JSON file of device offsets from the Head/LeftHand/RightHand joints (default: none)" };
             var scale = new Option<string>("--scale") { Description = "Overall body scale range of yaw copies, MIN:MAX", DefaultValueFactory = _ => "0.85:1.15" };
+            var speed = new Option<string>("--speed") { Description = "Playback speed range of yaw copies, MIN:MAX (e.g. 0.8:1.25)", DefaultValueFactory = _ => "1:1" };
             var boneScale = new Option<float>("--bone-scale") { Description = "Largest relative bone length change of yaw copies", DefaultValueFactory = _ => 0.05f };
             var minFrames = new Option<int>("--min-frames") { Description = "Drop sequences shorter than this many ticks", DefaultValueFactory = _ => 32 };
             var jobs = new Option<int>("--jobs") { Description = "Files processed at once", DefaultValueFactory = _ => Environment.ProcessorCount };
@@ -40,7 +51,7 @@ namespace TemporalIK.Cli.Commands
 
             var cmd = new Command("build", "Synthesise trackers from BVH motion, encode features and targets, write .npy arrays and dataset.json.");
             cmd.Arguments.Add(inputs);
-            foreach (var o in new Option[] { output, fps, mirror, yawCopies, seed, features, offsets, scale, boneScale, minFrames, jobs, strict, json })
+            foreach (var o in new Option[] { output, fps, mirror, yawCopies, seed, features, offsets, scale, speed, boneScale, minFrames, jobs, strict, json })
                 cmd.Options.Add(o);
             cmd.SetAction(parse =>
             {
@@ -61,11 +72,8 @@ namespace TemporalIK.Cli.Commands
                 };
                 try
                 {
-                    var range = parse.GetValue(scale).Split(':');
-                    if (range.Length != 2 || !float.TryParse(range[0], out float lo) || !float.TryParse(range[1], out float hi))
-                        throw new ArgumentException($"--scale expects MIN:MAX, e.g. 0.85:1.15, found '{parse.GetValue(scale)}'");
-                    options.ScaleMin = lo;
-                    options.ScaleMax = hi;
+                    (options.ScaleMin, options.ScaleMax) = ParseRange("--scale", parse.GetValue(scale), "0.85:1.15");
+                    (options.SpeedMin, options.SpeedMax) = ParseRange("--speed", parse.GetValue(speed), "0.8:1.25");
                     var offsetsPath = parse.GetValue(offsets);
                     if (offsetsPath != null) options.DeviceOffsets = DeviceOffsets.ReadFile(offsetsPath);
                     return Run(options, parse.GetValue(json));
@@ -150,7 +158,7 @@ namespace TemporalIK.Cli.Commands
             summary.AddRow("sequences", result.Files.Sum(f => f.Sequences.Count).ToString());
             summary.AddRow("frames", $"{result.Rows:N0} at {options.FrameRate:0.##} Hz ({minutes:0.0} min)");
             summary.AddRow("features", $"{options.Features}: {result.InputSize} inputs, {result.OutputSize} outputs");
-            summary.AddRow("augmentation", $"{options.YawCopies} yaw copies{(options.Mirror ? ", mirrored" : "")}");
+            summary.AddRow("augmentation", $"{options.YawCopies} yaw copies{(options.SpeedMax > options.SpeedMin || options.SpeedMin != 1 ? $" at {options.SpeedMin:0.##}-{options.SpeedMax:0.##}x speed" : "")}{(options.Mirror ? ", mirrored" : "")}");
             summary.AddRow("time", $"{result.Seconds:0.0} s");
             summary.AddRow("output", result.Written ? $"{Markup.Escape(options.Output)} ({result.Bytes / 1048576.0:0.0} MiB)" : "[red]nothing written[/]" + (options.Strict && result.RejectedFiles > 0 ? " (--strict and rejected files)" : " (no usable motion)"));
             AnsiConsole.Write(summary);

@@ -41,6 +41,7 @@ namespace TemporalIK.Cli.Dataset
             if (!(options.FrameRate > 0)) throw new ArgumentException($"the frame rate must be positive, found {options.FrameRate}");
             if (options.YawCopies < 0) throw new ArgumentException($"--yaw-copies must be 0 or more, found {options.YawCopies}");
             if (!(options.ScaleMin > 0) || options.ScaleMax < options.ScaleMin) throw new ArgumentException($"the scale range {options.ScaleMin}..{options.ScaleMax} is not a positive range");
+            if (!(options.SpeedMin > 0) || options.SpeedMax < options.SpeedMin || float.IsInfinity(options.SpeedMax)) throw new ArgumentException($"the speed range {options.SpeedMin}..{options.SpeedMax} is not a positive range");
             if (!(options.BoneScale >= 0) || options.BoneScale >= 0.5f) throw new ArgumentException($"the bone scale must be in [0, 0.5), found {options.BoneScale}");
         }
 
@@ -72,6 +73,7 @@ namespace TemporalIK.Cli.Dataset
             public bool Mirrored { get; set; }
             public double YawDegrees { get; set; }
             public float Scale { get; set; }
+            public float Speed { get; set; } = 1;
             internal float[] Inputs;
             internal float[] Targets;
         }
@@ -242,7 +244,7 @@ namespace TemporalIK.Cli.Dataset
                     result.Issues.Add(TooShort(file.Name, start, cut, fileFrame, resampled.FrameCount));
                     continue;
                 }
-                AddVariants(result, resampled, rig.Name, segment++, start + fileFrame, cut + fileFrame, random, set, synthesizer, pose);
+                AddVariants(result, piece, resampled, rig.Name, segment++, start + fileFrame, cut + fileFrame, random, set, synthesizer, pose);
             }
             if (result.Sequences.Count == 0)
                 Reject(result, $"{file.Path}: no stretch of the take is at least {m_Options.MinFrames} frames long at {m_Options.FrameRate:0.##} Hz");
@@ -288,7 +290,8 @@ namespace TemporalIK.Cli.Dataset
             }
         }
 
-        void AddVariants(FileResult result, SkeletalMotion motion, string rig, int segment, int sourceStart, int sourceEnd,
+        // source: the piece at its own rate; motion: the same at the model's rate (copy 0 and every copy at speed 1).
+        void AddVariants(FileResult result, SkeletalMotion source, SkeletalMotion motion, string rig, int segment, int sourceStart, int sourceEnd,
             Random random, IFeatureSet set, TrackerSynthesizer synthesizer, CanonicalPose pose)
         {
             var factors = new float[CanonicalSkeleton.JointCount];
@@ -296,7 +299,7 @@ namespace TemporalIK.Cli.Dataset
             {
                 var variant = motion;
                 double yaw = 0;
-                float scale = 1;
+                float scale = 1, speed = 1;
                 if (copy > 0)
                 {
                     yaw = random.NextDouble() * 360;
@@ -307,16 +310,30 @@ namespace TemporalIK.Cli.Dataset
                         int twin = CanonicalSkeleton.MirrorOf[j];
                         factors[j] = twin < j ? factors[twin] : 1 + m_Options.BoneScale * (float)(2 * random.NextDouble() - 1);
                     }
-                    variant = MotionEdits.Reshape(motion, (float)(yaw * Math.PI / 180), scale, factors);
+                    // Drawn only when the range is open, so builds without speed changes keep their random stream.
+                    if (m_Options.SpeedMax > m_Options.SpeedMin)
+                        speed = m_Options.SpeedMin + (float)random.NextDouble() * (m_Options.SpeedMax - m_Options.SpeedMin);
+                    else
+                        speed = m_Options.SpeedMin;
+                    var timed = speed == 1 ? motion : AtSpeed(source, speed);
+                    if (timed.FrameCount < m_Options.MinFrames) continue; // a copy too short for a window: the take itself is kept
+                    variant = MotionEdits.Reshape(timed, (float)(yaw * Math.PI / 180), scale, factors);
                 }
-                result.Sequences.Add(Encode(variant, result.File.Name, rig, segment, sourceStart, sourceEnd, false, yaw, scale, set, synthesizer, pose));
+                result.Sequences.Add(Encode(variant, result.File.Name, rig, segment, sourceStart, sourceEnd, false, yaw, scale, speed, set, synthesizer, pose));
                 if (m_Options.Mirror)
-                    result.Sequences.Add(Encode(MotionEdits.Mirror(variant), result.File.Name, rig, segment, sourceStart, sourceEnd, true, yaw, scale, set, synthesizer, pose));
+                    result.Sequences.Add(Encode(MotionEdits.Mirror(variant), result.File.Name, rig, segment, sourceStart, sourceEnd, true, yaw, scale, speed, set, synthesizer, pose));
             }
         }
 
+        /// <summary>The take played <paramref name="speed"/> times as fast, at the model's rate: sampled every speed / rate seconds of capture.</summary>
+        SkeletalMotion AtSpeed(SkeletalMotion source, float speed)
+        {
+            var sampled = MotionResampler.Resample(source, m_Options.FrameRate / speed);
+            return new SkeletalMotion(sampled.Skeleton, m_Options.FrameRate, sampled.FrameCount, sampled.LocalPositions, sampled.LocalRotations);
+        }
+
         Sequence Encode(SkeletalMotion motion, string source, string rig, int segment, int sourceStart, int sourceEnd, bool mirrored,
-            double yaw, float scale, IFeatureSet set, TrackerSynthesizer synthesizer, CanonicalPose pose)
+            double yaw, float scale, float speed, IFeatureSet set, TrackerSynthesizer synthesizer, CanonicalPose pose)
         {
             int frames = motion.FrameCount, inputs = set.InputSize, outputs = set.OutputSize;
             var sequence = new Sequence
@@ -331,6 +348,7 @@ namespace TemporalIK.Cli.Dataset
                 Mirrored = mirrored,
                 YawDegrees = yaw,
                 Scale = scale,
+                Speed = speed,
                 Inputs = new float[frames * inputs],
                 Targets = new float[frames * outputs],
             };
@@ -421,14 +439,15 @@ namespace TemporalIK.Cli.Dataset
                     .Set("bodySize", s.BodySize)
                     .Set("mirrored", s.Mirrored)
                     .Set("yawDegrees", Math.Round(s.YawDegrees, 3))
-                    .Set("scale", s.Scale));
+                    .Set("scale", s.Scale)
+                    .Set("speed", s.Speed));
 
             var issues = JsonValue.NewArray();
             foreach (var r in results)
                 foreach (var i in r.Issues)
                     issues.Add(i.ToJson());
 
-            return JsonValue.NewObject()
+            var description = JsonValue.NewObject()
                 .Set("formatVersion", FormatVersion)
                 .Set("frameRate", m_Options.FrameRate)
                 .Set("inputSize", m_Layout.InputSize)
@@ -443,8 +462,9 @@ namespace TemporalIK.Cli.Dataset
                     .Set("mirror", m_Options.Mirror)
                     .Set("yawCopies", m_Options.YawCopies)
                     .Set("seed", m_Options.Seed)
-                    .Set("copies", "each yaw copy: root yaw uniform in [0, 360) degrees, overall scale uniform in scale, every bone length times 1 +- boneScale (left and right alike); copy 0 is the take itself")
+                    .Set("copies", "each yaw copy: root yaw uniform in [0, 360) degrees, overall scale uniform in scale, every bone length times 1 +- boneScale (left and right alike), playback speed uniform in speed; copy 0 is the take itself")
                     .Set("scale", JsonValue.FromFloats(new[] { m_Options.ScaleMin, m_Options.ScaleMax }))
+                    .Set("speed", JsonValue.FromFloats(new[] { m_Options.SpeedMin, m_Options.SpeedMax }))
                     .Set("boneScale", m_Options.BoneScale)
                     .Set("online", "x/z translation is left to the trainer (features.worldXZ)"))
                 .Set("repairs", JsonValue.NewObject()
@@ -459,6 +479,31 @@ namespace TemporalIK.Cli.Dataset
                 .Set("builder", JsonValue.NewObject()
                     .Set("tool", "temporalik " + typeof(DatasetBuilder).Assembly.GetName().Version)
                     .Set("command", m_Options.CommandLine ?? ""));
+            if (OutputPositionMap.Supports(m_Layout)) description.Set("positionMap", DescribePositionMap(reference, meanBodySize));
+            return description;
+        }
+
+        // The reference skeleton's linear map from outputs to joint positions (OutputPositionMap), sparse: a training loss
+        // scores positions with it, so Python needs no kinematics.
+        JsonValue DescribePositionMap(Skeleton reference, float bodySize)
+        {
+            var map = OutputPositionMap.Create(m_Layout, reference, bodySize);
+            var rows = new List<int>();
+            var columns = new List<int>();
+            var values = new List<float>();
+            for (int i = 0; i < map.Length; i++)
+            {
+                if (map[i] == 0) continue;
+                rows.Add(i / m_Layout.OutputSize);
+                columns.Add(i % m_Layout.OutputSize);
+                values.Add(map[i]);
+            }
+            return JsonValue.NewObject()
+                .Set("meaning", "joint positions in the heading frame, in body sizes, = map . output (x, y, z of each skeleton joint in order); exact but for the bones' forward (z) offsets")
+                .Set("shape", JsonValue.FromInts(new[] { OutputPositionMap.RowCount, m_Layout.OutputSize }))
+                .Set("rows", JsonValue.FromInts(rows.ToArray()))
+                .Set("columns", JsonValue.FromInts(columns.ToArray()))
+                .Set("values", JsonValue.FromFloats(values.ToArray()));
         }
 
         static Skeleton MirroredSkeleton(Skeleton skeleton)

@@ -35,6 +35,11 @@ namespace TemporalIK.Cli.Dataset
 
         public float ScaleMax { get; set; } = 1.15f;
 
+        /// <summary>Range of the playback speed of yaw copies (1 = as captured; 1.2 plays a take 20 % faster, in fewer ticks).</summary>
+        public float SpeedMin { get; set; } = 1;
+
+        public float SpeedMax { get; set; } = 1;
+
         /// <summary>Largest relative change of one bone's length in yaw copies (left and right alike).</summary>
         public float BoneScale { get; set; } = 0.05f;
 

@@ -181,6 +181,56 @@ namespace TemporalIK.Tests.Tools
         }
 
         [Test]
+        public void SpeedCopies_PlayTheTakeFasterOrSlower_InProportionallyFewerOrMoreTicks()
+        {
+            var input = CopyTakes("cmu-val", count: 1);
+            Build(new DatasetOptions { Inputs = new[] { input }, YawCopies = 4, SpeedMin = 0.8f, SpeedMax = 1.25f, Jobs = 1 });
+            var sequences = JsonValue.ReadFile(Path.Combine(m_Work, "out", "dataset.json"))["sequences"].Items.ToList();
+            Assert.That(sequences.Count, Is.EqualTo(5));
+            Assert.That(sequences[0]["speed"].AsDouble(), Is.EqualTo(1.0), "copy 0 is the take itself");
+            int ticks = sequences[0]["length"].AsInt();
+            foreach (var copy in sequences.Skip(1))
+            {
+                double speed = copy["speed"].AsDouble();
+                Assert.That(speed, Is.InRange(0.8, 1.25));
+                Assert.That(copy["length"].AsInt(), Is.EqualTo((ticks - 1) / speed + 1).Within(1.01), $"ticks at speed {speed:0.###}");
+            }
+            Assert.That(sequences.Skip(1).Select(c => c["speed"].AsDouble()).Distinct().Count(), Is.EqualTo(4), "each copy draws its own speed");
+        }
+
+        [Test]
+        public void WithoutASpeedRange_CopiesKeepTheirSpeed_AndTheirRandomDraws()
+        {
+            var input = CopyTakes("cmu-val", count: 1);
+            Build(new DatasetOptions { Inputs = new[] { input }, YawCopies = 2, Jobs = 1 }, "a");
+            Build(new DatasetOptions { Inputs = new[] { input }, YawCopies = 2, SpeedMin = 1, SpeedMax = 1, Jobs = 1 }, "b");
+            Assert.That(File.ReadAllBytes(Path.Combine(m_Work, "b", "y.npy")), Is.EqualTo(File.ReadAllBytes(Path.Combine(m_Work, "a", "y.npy"))));
+            var sequences = JsonValue.ReadFile(Path.Combine(m_Work, "a", "dataset.json"))["sequences"].Items;
+            Assert.That(sequences.All(s => s["speed"].AsDouble() == 1), Is.True);
+            Assert.That(() => new DatasetBuilder(new DatasetOptions { SpeedMin = 0, SpeedMax = 1 }), Throws.ArgumentException.With.Message.Contains("speed range"));
+        }
+
+        [Test]
+        public void AHeadAlignedDataSet_CarriesThePositionMapOfItsReferenceSkeleton_AndAPaperOneNone()
+        {
+            var input = CopyTakes("cmu-val", count: 1);
+            Build(new DatasetOptions { Inputs = new[] { input }, Jobs = 1 }, "head");
+            Build(new DatasetOptions { Inputs = new[] { input }, Jobs = 1, Features = "paper" }, "paper");
+            var json = JsonValue.ReadFile(Path.Combine(m_Work, "head", "dataset.json"));
+            var map = json["positionMap"];
+            Assert.That(map["shape"].Items.Select(v => v.AsInt()), Is.EqualTo(new[] { 63, 129 }));
+            var skeleton = ReferenceSkeleton.FromJson(json["skeleton"], out float bodySize);
+            var dense = OutputPositionMap.Create(new HeadAlignedFeatureSet(), skeleton, bodySize);
+            var rows = map["rows"].Items.Select(v => v.AsInt()).ToArray();
+            var columns = map["columns"].Items.Select(v => v.AsInt()).ToArray();
+            var values = map["values"].Items.Select(v => (float)v.AsDouble()).ToArray();
+            Assert.That(values.Length, Is.EqualTo(dense.Count(v => v != 0)), "every non-zero entry, once");
+            for (int i = 0; i < values.Length; i++)
+                Assert.That(values[i], Is.EqualTo(dense[rows[i] * 129 + columns[i]]).Within(1e-6f));
+            Assert.That(JsonValue.ReadFile(Path.Combine(m_Work, "paper", "dataset.json")).TryGet("positionMap", out _), Is.False);
+        }
+
+        [Test]
         public void SynthCommand_WritesARecordingTheReaderAccepts()
         {
             var path = Path.Combine(TestData.RequireData("cmu-val"), s_Takes[0]);

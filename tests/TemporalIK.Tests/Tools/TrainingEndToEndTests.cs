@@ -68,7 +68,7 @@ namespace TemporalIK.Tests.Tools
             Assert.That(Program.BuildRoot().Parse(new[] { "dataset", "build", Walk, "-o", Path.Combine(m_Work, "data"),
                 "--mirror", "--yaw-copies", "2", "--jobs", "1" }).Invoke(), Is.EqualTo(0), "dataset build");
             var train = RunPython(TimeSpan.FromSeconds(600), Path.Combine(Training, "train.py"), "--smoke",
-                "--train", Path.Combine(m_Work, "data"), "--val", Path.Combine(m_Work, "data"), "--out", Path.Combine(m_Work, "run"));
+                "--set", "position_loss=1", "--train", Path.Combine(m_Work, "data"), "--val", Path.Combine(m_Work, "data"), "--out", Path.Combine(m_Work, "run"));
             Assert.That(train.ExitCode, Is.EqualTo(0), train.Output);
             m_Model = Path.Combine(m_Work, "run", "model.onnx");
         }
@@ -92,6 +92,8 @@ namespace TemporalIK.Tests.Tools
             Assert.That(root.GetProperty("frameRate").GetDouble(), Is.EqualTo(DatasetValue("frameRate").GetDouble()));
             Assert.That(root.GetProperty("training").GetProperty("epochs").GetInt32(), Is.EqualTo(2));
             Assert.That(root.GetProperty("license").GetString(), Does.Contain("mocap.cs.cmu.edu"), "the sample walk is CMU motion");
+            Assert.That(root.GetProperty("training").GetProperty("losses").GetProperty("space").GetString(), Does.Contain("joint position"),
+                "the position loss read the positionMap that the C# builder wrote");
             foreach (var key in new[] { "features", "skeleton" })
                 Assert.That(JsonSerializer.Serialize(root.GetProperty(key)), Is.EqualTo(JsonSerializer.Serialize(DatasetValue(key))),
                     $"{key} is copied verbatim from dataset.json");
