@@ -88,19 +88,40 @@ def masked_loss(pred, target, mask, weights=None):
 
 
 class PositionLoss:
-    """Squared joint position error, mean over joints, in units of `scale` body sizes: the positions come from the
-    data set's positionMap (computed by the C# layout), applied to the de-normalised output error."""
+    """Squared joint position error, mean over joints, in units of `scale` body sizes. Positions come from the data
+    set's positionMap (computed by the C# layout) applied to the decoded outputs: every `rotation6d` block of the
+    layout is made orthonormal first (Gram-Schmidt, as model-format.md decodes it), so the loss cannot be lowered by
+    shrinking the rotation columns towards their mean, which the runtime's decode would undo."""
 
-    def __init__(self, position_map, y_std, scale):
+    def __init__(self, position_map, y_mean, y_std, scale, features):
         self.map_t = torch.from_numpy(position_map).t().contiguous()   # [F_out, 3 * joints]
+        self.y_mean = torch.as_tensor(y_mean)
         self.y_std = torch.as_tensor(y_std)
         self.scale = float(scale)
+        blocks = [e["offset"] for e in features["output"] if e.get("kind") == "rotation6d" and e["size"] == 6]
+        self.a = torch.tensor([[o, o + 1, o + 2] for o in blocks], dtype=torch.long).reshape(-1)
+        self.b = torch.tensor([[o + 3, o + 4, o + 5] for o in blocks], dtype=torch.long).reshape(-1)
+        self.blocks = len(blocks)
+
+    def decoded(self, yn):
+        """Raw outputs with each 6D block's two columns made orthonormal."""
+        y = yn * self.y_std + self.y_mean
+        if self.blocks == 0:
+            return y
+        shape = y.shape[:-1] + (self.blocks, 3)
+        a = torch.nn.functional.normalize(y[..., self.a].reshape(shape), dim=-1, eps=1e-8)
+        b = y[..., self.b].reshape(shape)
+        b = torch.nn.functional.normalize(b - (a * b).sum(-1, keepdim=True) * a, dim=-1, eps=1e-8)
+        y = y.clone()
+        y[..., self.a] = a.reshape(y.shape[:-1] + (-1,))
+        y[..., self.b] = b.reshape(y.shape[:-1] + (-1,))
+        return y
 
     def per_frame(self, pred_n, target_n):
         """[batch, seq] mean squared joint distance / scale^2, and the mean joint distance in body sizes."""
-        p = ((pred_n - target_n) * self.y_std) @ self.map_t
+        p = (self.decoded(pred_n) - (target_n * self.y_std + self.y_mean)) @ self.map_t
         d2 = (p.reshape(*p.shape[:-1], -1, 3) ** 2).sum(-1)
-        return d2.mean(-1) / self.scale ** 2, d2.sqrt().mean(-1)
+        return d2.mean(-1) / self.scale ** 2, (d2 + 1e-12).sqrt().mean(-1)
 
     def __call__(self, pred_n, target_n, mask):
         err, _ = self.per_frame(pred_n, target_n)
@@ -243,7 +264,7 @@ def train(args):
         if train_ds.position_map is None:
             raise SystemExit(f"{train_ds.json_path}: position_loss needs a positionMap (a head-aligned data set built by "
                              "`temporalik dataset build` of this version)")
-        positions = PositionLoss(train_ds.position_map, stats[3], cfg.position_scale)
+        positions = PositionLoss(train_ds.position_map, stats[2], stats[3], cfg.position_scale, train_ds.features)
 
     sampler = DistributedSampler(Starts(starts), num_replicas=ddp.world, rank=ddp.rank, shuffle=True,
                                  seed=args.seed, drop_last=True)

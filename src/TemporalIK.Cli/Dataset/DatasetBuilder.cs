@@ -479,15 +479,16 @@ namespace TemporalIK.Cli.Dataset
                 .Set("builder", JsonValue.NewObject()
                     .Set("tool", "temporalik " + typeof(DatasetBuilder).Assembly.GetName().Version)
                     .Set("command", m_Options.CommandLine ?? ""));
-            if (OutputPositionMap.Supports(m_Layout)) description.Set("positionMap", DescribePositionMap(reference, meanBodySize));
+            if (OutputPositionMap.Supports(m_Layout)) description.Set("positionMap", DescribePositionMap(reference));
             return description;
         }
 
         // The reference skeleton's linear map from outputs to joint positions (OutputPositionMap), sparse: a training loss
         // scores positions with it, so Python needs no kinematics.
-        JsonValue DescribePositionMap(Skeleton reference, float bodySize)
+        JsonValue DescribePositionMap(Skeleton reference)
         {
-            var map = OutputPositionMap.Create(m_Layout, reference, bodySize);
+            // The reference has body size 1 already (ReferenceSkeleton.Mean); dividing by its own size keeps that exact.
+            var map = OutputPositionMap.Create(m_Layout, reference, BodySize.FromRestPose(reference));
             var rows = new List<int>();
             var columns = new List<int>();
             var values = new List<float>();

@@ -211,7 +211,7 @@ namespace TemporalIK.Tests.Tools
         }
 
         [Test]
-        public void AHeadAlignedDataSet_CarriesThePositionMapOfItsReferenceSkeleton_AndAPaperOneNone()
+        public void AHeadAlignedDataSet_CarriesAPositionMapThatGivesTheTakesJointPositions_AndAPaperOneNone()
         {
             var input = CopyTakes("cmu-val", count: 1);
             Build(new DatasetOptions { Inputs = new[] { input }, Jobs = 1 }, "head");
@@ -219,14 +219,37 @@ namespace TemporalIK.Tests.Tools
             var json = JsonValue.ReadFile(Path.Combine(m_Work, "head", "dataset.json"));
             var map = json["positionMap"];
             Assert.That(map["shape"].Items.Select(v => v.AsInt()), Is.EqualTo(new[] { 63, 129 }));
-            var skeleton = ReferenceSkeleton.FromJson(json["skeleton"], out float bodySize);
-            var dense = OutputPositionMap.Create(new HeadAlignedFeatureSet(), skeleton, bodySize);
             var rows = map["rows"].Items.Select(v => v.AsInt()).ToArray();
             var columns = map["columns"].Items.Select(v => v.AsInt()).ToArray();
             var values = map["values"].Items.Select(v => (float)v.AsDouble()).ToArray();
-            Assert.That(values.Length, Is.EqualTo(dense.Count(v => v != 0)), "every non-zero entry, once");
-            for (int i = 0; i < values.Length; i++)
-                Assert.That(values[i], Is.EqualTo(dense[rows[i] * 129 + columns[i]]).Within(1e-6f));
+            var y = NpyWriter.Read(Path.Combine(m_Work, "head", "y.npy"), out long frames, out _);
+            float bodySize = (float)json["sequences"][0]["bodySize"].AsDouble();
+
+            // One take: the reference skeleton is the take's own, so map . target (in body sizes, times the take's
+            // body size) is each joint's position in the heading frame, but for the bones' forward offsets.
+            var motion = Core.Kinematics.MotionResampler.Resample(CanonicalMotionLoader.Load(Path.Combine(input, s_Takes[0])), 50);
+            var set = new HeadAlignedFeatureSet { BodySize = bodySize };
+            var synthesizer = new TrackerSynthesizer();
+            var pose = new CanonicalPose(motion.Skeleton);
+            var x = new float[set.InputSize];
+            double sum = 0, forward = 0;
+            for (int j = 1; j < 21; j++) forward += Math.Abs(motion.Skeleton.RestOffsets[j].Z);
+            for (int f = 0; f < frames; f++)
+            {
+                pose.SetFromMotion(motion, f);
+                set.EncodeInput(synthesizer.FromCanonicalPose(f / 50.0, pose.GlobalPositions, pose.GlobalRotations), x);
+                var mapped = new float[63];
+                for (int i = 0; i < values.Length; i++) mapped[rows[i]] += values[i] * y[f * 129 + columns[i]];
+                for (int j = 0; j < 21; j++)
+                {
+                    var expected = set.Heading.PointToLocal(pose.GlobalPositions[j]);
+                    var actual = new System.Numerics.Vector3(mapped[3 * j], mapped[3 * j + 1], mapped[3 * j + 2]) * bodySize;
+                    sum += (actual - expected).Length();
+                }
+            }
+            double mean = sum / (frames * 21);
+            Assert.That(mean, Is.LessThan(0.04), "mean joint distance (m) between the mapped and the true positions");
+            Assert.That(mean, Is.LessThan(forward / 21 * 2 + 0.005), "no more than the dropped forward offsets explain");
             Assert.That(JsonValue.ReadFile(Path.Combine(m_Work, "paper", "dataset.json")).TryGet("positionMap", out _), Is.False);
         }
 
