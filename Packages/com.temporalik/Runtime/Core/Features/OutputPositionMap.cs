@@ -8,8 +8,8 @@ namespace TemporalIK.Core.Features
     /// frame (body-size units), for one skeleton: what a training loss needs to score positions without knowing any
     /// kinematics. The layout stores each joint's global rotation by its first two columns (a = R·x, b = R·y), so a bone
     /// <c>o</c> hanging from it moves its child by <c>o.x·a + o.y·b + o.z·(a × b)</c>; the map keeps the first two terms,
-    /// which are linear. The dropped third term is the bones' forward component: 8.6 cm of the toe, under 3 cm elsewhere
-    /// on the reference skeleton, so the toes are scored as if they lay flat on the ball of the foot.
+    /// which are linear. The dropped third term is the bones' forward component: on the shipped model's reference skeleton
+    /// 0.086 body sizes for the toe and 0.024 for the spine, under 0.005 elsewhere.
     /// Exact (up to rounding) for a skeleton whose offsets have no z component.
     /// </summary>
     public static class OutputPositionMap

@@ -17,7 +17,8 @@ namespace TemporalIK.Core.Tracking
     /// <remarks>
     /// Reading rules: fields are invariant-culture numbers; blank lines are skipped. <c>NaN</c> (also
     /// <c>nan</c>, <c>inf</c>, <c>Infinity</c>) is legal in pose fields: it is what lost tracking looks like.
-    /// Without tracked columns a device counts as tracked when its seven values are finite. Times must be
+    /// Without tracked columns a device counts as tracked when its seven values are finite; with them, when its flag
+    /// is 1 and its values are finite with a non-zero quaternion (a flag of 1 on NaN still reads as lost). Times must be
     /// finite and increasing: a time earlier than the previous row's is an error; a row with exactly the
     /// previous row's time replaces that row (devices and runtimes repeat a sample; the later one wins) and is
     /// counted in <see cref="DuplicateTimesReplaced"/>. Finite rotations are normalised (files round them).
@@ -113,12 +114,13 @@ namespace TemporalIK.Core.Tracking
                     var rotation = new Quaternion(v[3], v[4], v[5], v[6]);
                     float length = rotation.Length();
                     if (finite && length > 1e-6f) rotation = Quaternion.Normalize(rotation);
-                    bool tracked = finite && length > 1e-6f;
+                    bool usable = finite && length > 1e-6f;
+                    bool tracked = usable;
                     if (hasFlags)
                     {
                         int column = PoseColumns.Count + 2 + d;
                         var text = fields[column - 1].Text(line);
-                        if (text == "1") tracked = true;
+                        if (text == "1") tracked = usable; // a flag cannot make NaN or a zero quaternion a pose
                         else if (text == "0") tracked = false;
                         else throw new TrackerRecordingException($"{TrackedColumns[d]}: expected 0 or 1, found '{text}'", source, lineNumber, column);
                     }

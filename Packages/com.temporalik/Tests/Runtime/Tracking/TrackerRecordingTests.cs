@@ -118,6 +118,17 @@ namespace TemporalIK.Tests.Tracking
         }
 
         [Test]
+        public void AFlagOfOne_OnValuesThatAreNoPose_StillReadsAsLost()
+        {
+            // Head: NaN position; left: a zero quaternion; right: a real pose. All three flagged tracked.
+            var row = "0,NaN,1.6,0,0,0,0,1,-0.3,1.1,0.2,0,0,0,0,0.3,1.1,0.2,0,0,0,1,1,1,1";
+            var frame = TrackerRecording.Parse(k_Header + ",head_tracked,left_tracked,right_tracked\n" + row + "\n", "rec.csv").Frames[0];
+            Assert.That(frame.Head.IsTracked, Is.False, "NaN is lost tracking, whatever the flag says");
+            Assert.That(frame.LeftHand.IsTracked, Is.False, "a zero quaternion is no rotation");
+            Assert.That(frame.RightHand.IsTracked, Is.True);
+        }
+
+        [Test]
         public void ANonFiniteTime_IsAnError()
         {
             var e = Assert.Throws<TrackerRecordingException>(() => TrackerRecording.Parse(k_Header + "\nNaN," + k_Pose + "\n", "rec.csv"));
