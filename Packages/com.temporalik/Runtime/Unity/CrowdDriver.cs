@@ -41,6 +41,9 @@ namespace TemporalIK.Unity
         [SerializeField, Tooltip("How fast the cut-off rises with joint speed: higher lags less in fast motion.")]
         float m_SmoothingBeta = 0.5f;
 
+        [SerializeField, Tooltip("Pin every avatar's head and hands to its devices and ground its feet (post-processing; its own smoothing replaces the One Euro filter above).")]
+        bool m_PostProcessing;
+
         readonly List<CrowdAvatar> m_Members = new List<CrowdAvatar>();
         BatchPosePredictor m_Predictor;
 
@@ -85,6 +88,17 @@ namespace TemporalIK.Unity
             set
             {
                 m_Smoothing = value;
+                if (m_Predictor != null) m_Predictor.Defaults = Settings();
+            }
+        }
+
+        /// <summary>Whether poses are post-processed: head and hands pinned, feet grounded (applies to avatars that join from now on).</summary>
+        public bool PostProcessing
+        {
+            get => m_PostProcessing;
+            set
+            {
+                m_PostProcessing = value;
                 if (m_Predictor != null) m_Predictor.Defaults = Settings();
             }
         }
@@ -175,6 +189,7 @@ namespace TemporalIK.Unity
             settings.Smoothing = m_Smoothing;
             settings.SmoothingCutoff = m_SmoothingCutoff;
             settings.SmoothingBeta = m_SmoothingBeta;
+            settings.PostProcessing = m_PostProcessing;
             return settings;
         }
 

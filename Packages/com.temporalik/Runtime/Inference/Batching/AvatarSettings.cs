@@ -1,4 +1,5 @@
 using System;
+using TemporalIK.Core.PostProcessing;
 using TemporalIK.Inference.Networking;
 
 namespace TemporalIK.Inference.Batching
@@ -28,6 +29,17 @@ namespace TemporalIK.Inference.Batching
         /// <summary>How fast the smoothing cut-off rises with joint speed.</summary>
         public float SmoothingBeta;
 
+        /// <summary>
+        /// Run the post-processing stages (<see cref="PoseProcessor"/>: head and hands pinned to the devices, feet
+        /// grounded, its own smoothing) on the shown pose after the warm-up, as the single-avatar driver does. When on,
+        /// <see cref="PostProcessingSettings"/> replaces <see cref="Smoothing"/> (its smoothing stage is the One Euro
+        /// filter). Off by default: the crowd figures of Documentation~/multiplayer.md are without it.
+        /// </summary>
+        public bool PostProcessing;
+
+        /// <summary>The stages and their settings when <see cref="PostProcessing"/> is on.</summary>
+        public PoseProcessorSettings PostProcessingSettings;
+
         /// <summary>Seconds the network buffer plays behind the fastest sample (<see cref="TrackerJitterBuffer.InterpolationDelay"/>).</summary>
         public double InterpolationDelay;
 
@@ -50,6 +62,8 @@ namespace TemporalIK.Inference.Batching
             Smoothing = true,
             SmoothingCutoff = 1.5f,
             SmoothingBeta = 0.5f,
+            PostProcessing = false,
+            PostProcessingSettings = PoseProcessorSettings.Default,
             InterpolationDelay = TrackerJitterBuffer.DefaultInterpolationDelay,
             MaxInterpolationGap = PosePredictor.DefaultMaxInterpolationGap,
             BufferCapacity = TrackerJitterBuffer.DefaultCapacity,
@@ -64,6 +78,7 @@ namespace TemporalIK.Inference.Batching
                 s.WarmUpHoldTicks = 0;
                 s.WarmUpFadeTicks = 0;
                 s.Smoothing = false;
+                s.PostProcessing = false;
                 return s;
             }
         }
@@ -76,6 +91,7 @@ namespace TemporalIK.Inference.Batching
             if (!(SmoothingBeta >= 0) || float.IsInfinity(SmoothingBeta)) throw new ArgumentOutOfRangeException(nameof(SmoothingBeta), SmoothingBeta, "must be finite and not negative");
             if (!(InterpolationDelay >= 0 && InterpolationDelay <= 2)) throw new ArgumentOutOfRangeException(nameof(InterpolationDelay), InterpolationDelay, "must be between 0 and 2 seconds");
             if (!(MaxInterpolationGap > 0) || double.IsInfinity(MaxInterpolationGap)) throw new ArgumentOutOfRangeException(nameof(MaxInterpolationGap), MaxInterpolationGap, "must be positive and finite");
+            if (PostProcessing) PostProcessingSettings.Validate();
             if (BufferCapacity < 2) throw new ArgumentOutOfRangeException(nameof(BufferCapacity), BufferCapacity, "must be at least 2");
         }
     }

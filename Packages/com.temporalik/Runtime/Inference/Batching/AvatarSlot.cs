@@ -4,6 +4,7 @@ using TemporalIK.Core.Avatar;
 using TemporalIK.Core.Calibration;
 using TemporalIK.Core.Features;
 using TemporalIK.Core.Kinematics;
+using TemporalIK.Core.PostProcessing;
 using TemporalIK.Core.Tracking;
 using TemporalIK.Inference.Networking;
 
@@ -34,6 +35,7 @@ namespace TemporalIK.Inference.Batching
         readonly IFeatureSet m_Features;
         readonly TrackerInputGuard m_Guard;
         readonly OneEuroPoseFilter m_Filter;
+        readonly PoseProcessor m_Processor;
         readonly TrackerJitterBuffer m_Buffer;
         readonly CanonicalPose m_Decoded;
         readonly CanonicalPose m_Prediction;
@@ -50,6 +52,8 @@ namespace TemporalIK.Inference.Batching
         bool m_HasPending;
         bool m_PendingPrepared;
         TrackerPose m_HeadJoint;     // the head joint pose fed in the last tick (where the warm-up rest pose stands)
+        TrackerFrame m_Joints;       // the joint poses fed in the last tick (what post-processing pins to)
+        bool m_PostProcessing, m_Processed;
         double m_LastInputTime;
         bool m_Smoothing;
         int m_HoldTicks, m_FadeTicks;
@@ -61,6 +65,7 @@ namespace TemporalIK.Inference.Batching
             m_Features = metadata.CreateFeatureSet();
             m_Guard = new TrackerInputGuard(referenceBodySize);
             m_Filter = new OneEuroPoseFilter(k_Joints);
+            m_Processor = new PoseProcessor(PoseProcessorSettings.Default);
             m_Buffer = new TrackerJitterBuffer(AvatarSettings.Default.BufferCapacity);
             m_Skeleton = referenceSkeleton;
             m_BodySize = referenceBodySize;
@@ -163,6 +168,27 @@ namespace TemporalIK.Inference.Batching
             }
         }
 
+        /// <summary>
+        /// Whether the shown pose goes through <see cref="PostProcessor"/> after the warm-up (head and hands pinned to the
+        /// devices, feet grounded, its own smoothing, which then replaces <see cref="Smoothing"/>).
+        /// </summary>
+        public bool PostProcessing
+        {
+            get => m_PostProcessing;
+            set
+            {
+                if (value != m_PostProcessing)
+                {
+                    m_Processor.Reset();
+                    m_Processed = false;
+                }
+                m_PostProcessing = value;
+            }
+        }
+
+        /// <summary>The post-processing stages of this avatar (settings, foot contact state), run once per tick.</summary>
+        public PoseProcessor PostProcessor => m_Processor;
+
         /// <summary>The smoothing filter (cut-off, beta), run once per tick at the model's rate.</summary>
         public OneEuroPoseFilter Filter => m_Filter;
 
@@ -237,6 +263,8 @@ namespace TemporalIK.Inference.Batching
             m_HoldTicks = settings.WarmUpHoldTicks;
             m_FadeTicks = settings.WarmUpFadeTicks;
             m_Smoothing = settings.Smoothing;
+            m_PostProcessing = settings.PostProcessing;
+            if (settings.PostProcessing) m_Processor.Settings = settings.PostProcessingSettings;
             m_Filter.MinCutoff = settings.SmoothingCutoff;
             m_Filter.Beta = settings.SmoothingBeta;
             m_Buffer.InterpolationDelay = settings.InterpolationDelay;
@@ -315,6 +343,7 @@ namespace TemporalIK.Inference.Batching
             m_HasPending = false;
             m_LastInputTime = clean.Time;
             m_HeadJoint = clean.Head;
+            m_Joints = clean;
             Tracking = tracking;
             m_Features.EncodeInput(clean, row);
             return true;
@@ -360,7 +389,16 @@ namespace TemporalIK.Inference.Batching
                 shown.RootPosition = Vector3.Lerp(restRoot, m_Prediction.RootPosition, weight);
                 shown.ComputeGlobals();
             }
-            if (m_Smoothing)
+            if (m_PostProcessing)
+            {
+                // After the warm-up only: the rest pose under the head is no body to pin or ground.
+                if (weight >= 1f)
+                {
+                    m_Processor.Process(shown, m_Joints, m_Processed ? (float)m_Owner.TickPeriod : 0f);
+                    m_Processed = true;
+                }
+            }
+            else if (m_Smoothing)
             {
                 var root = shown.RootPosition;
                 m_Filter.Apply(ref root, shown.LocalRotations, (float)m_Owner.TickPeriod);
@@ -376,6 +414,8 @@ namespace TemporalIK.Inference.Batching
             m_Features.Reset();
             m_Guard.Reset();
             m_Filter.Reset();
+            m_Processor.Reset();
+            m_Processed = false;
             m_HasPending = false;
             HasStarted = false;
             StepCount = 0;

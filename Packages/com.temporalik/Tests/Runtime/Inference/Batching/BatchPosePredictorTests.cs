@@ -378,6 +378,52 @@ namespace TemporalIK.Tests.Inference.Batching
         }
 
         [Test]
+        public void WithPostProcessing_AnAvatarsHeadAndHandsStandOnItsDevicesAfterTheWarmUp_WithoutAllocating()
+        {
+            var settings = AvatarSettings.Default;
+            settings.PostProcessing = true;
+            using var batch = Open(4, settings);
+            var slots = new List<AvatarSlot>();
+            for (int i = 0; i < 4; i++) slots.Add(batch.Join(CalibrationOf(i)));
+            Assert.That(slots[0].PostProcessing, Is.True);
+            int warmUp = slots[0].WarmUpHoldTicks + slots[0].WarmUpFadeTicks;
+            float worstHead = 0, worstHand = 0;
+            int k = 0, handsChecked = 0;
+            void Tick()
+            {
+                for (int i = 0; i < slots.Count; i++) slots[i].SetInput(Frame(i, k));
+                batch.Step();
+                k++;
+            }
+            for (int t = 0; t < warmUp + 200; t++)
+            {
+                Tick();
+                if (t <= warmUp) continue;
+                for (int i = 0; i < slots.Count; i++)
+                {
+                    // The pins hold the joint poses after calibration; uncalibrated avatars' joints are their devices.
+                    var joints = Frame(i, k - 1);
+                    slots[i].Calibration?.Apply(Frame(i, k - 1), out joints);
+                    var pose = slots[i].Pose;
+                    worstHead = Math.Max(worstHead, Vector3.Distance(pose.GlobalPositions[CanonicalSkeleton.Head], joints.Head.Position));
+                    // Where the arm reaches, and not while a pin fades back in after a dropout (Frame: 6 ticks in 400).
+                    float reach = pose.Skeleton.RestOffsets[CanonicalSkeleton.LeftForeArm].Length() + pose.Skeleton.RestOffsets[CanonicalSkeleton.LeftHand].Length();
+                    bool reachable = Vector3.Distance(pose.GlobalPositions[CanonicalSkeleton.LeftArm], joints.LeftHand.Position) < 0.95f * reach;
+                    if (joints.LeftHand.IsTracked && reachable && (k - 1 + i * 17) % 400 >= 6 + 20 && ++handsChecked > 0)
+                        worstHand = Math.Max(worstHand, Vector3.Distance(pose.GlobalPositions[CanonicalSkeleton.LeftHand], joints.LeftHand.Position));
+                }
+            }
+            Assert.That(worstHead, Is.LessThan(0.005f), "head joint on the calibrated headset (m)");
+            Assert.That(worstHand, Is.LessThan(0.005f), "left hand on its controller where the arm reaches (m)");
+            Assert.That(handsChecked, Is.GreaterThan(100), "ticks where the hand was in reach");
+            Assert.That(Allocations.Of(() => { for (int t = 0; t < 100; t++) Tick(); }), Is.EqualTo(0), "bytes per 100 ticks of 4 post-processed avatars");
+
+            slots[1].PostProcessing = false;
+            Tick();
+            Assert.That(MaxDifference(slots[1].Pose, slots[1].Prediction), Is.LessThan(0.05f), "off again: the smoothed prediction");
+        }
+
+        [Test]
         public void RestartForgetsOneAvatarsMotionOnly()
         {
             using var batch = Open(2);
