@@ -146,7 +146,7 @@ namespace TemporalIK.Editor
             Offset("Right controller → wrist", c.RightHand);
         }
 
-        static void Offset(string label, DeviceOffset offset)
+        static void Offset(string label, JointOffset offset)
         {
             var p = offset.Position;
             var euler = offset.Rotation.ToUnity().eulerAngles;

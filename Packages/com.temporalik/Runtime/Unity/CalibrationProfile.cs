@@ -78,12 +78,12 @@ namespace TemporalIK.Unity
             m_CapturedAt = DateTime.UtcNow.ToString("yyyy-MM-dd'T'HH:mm:ss'Z'", System.Globalization.CultureInfo.InvariantCulture);
         }
 
-        static DeviceOffset Offset(Vector3 position, Quaternion rotation)
+        static JointOffset Offset(Vector3 position, Quaternion rotation)
         {
             var q = rotation.ToNumerics();
             // A freshly created asset may hold a zero quaternion; treat it as no rotation.
             q = q.LengthSquared() > 1e-6f ? System.Numerics.Quaternion.Normalize(q) : System.Numerics.Quaternion.Identity;
-            return new DeviceOffset(position.ToNumerics(), q);
+            return new JointOffset(position.ToNumerics(), q);
         }
     }
 }

@@ -9,7 +9,7 @@ namespace TemporalIK.Core.Calibration
     /// </summary>
     public sealed class BodyCalibration
     {
-        public BodyCalibration(DeviceOffset head, DeviceOffset leftHand, DeviceOffset rightHand, float height, float armSpan)
+        public BodyCalibration(JointOffset head, JointOffset leftHand, JointOffset rightHand, float height, float armSpan)
         {
             if (!(height > 0.5f && height < 3f))
                 throw new ArgumentOutOfRangeException(nameof(height), height, "standing head height must be between 0.5 and 3 metres");
@@ -23,13 +23,13 @@ namespace TemporalIK.Core.Calibration
         }
 
         /// <summary>Offset from the headset to the Head joint.</summary>
-        public DeviceOffset Head { get; }
+        public JointOffset Head { get; }
 
         /// <summary>Offset from the left controller to the LeftHand (wrist) joint.</summary>
-        public DeviceOffset LeftHand { get; }
+        public JointOffset LeftHand { get; }
 
         /// <summary>Offset from the right controller to the RightHand (wrist) joint.</summary>
-        public DeviceOffset RightHand { get; }
+        public JointOffset RightHand { get; }
 
         /// <summary>
         /// Standing head height in metres: the Head joint's height above the floor, the body size of
@@ -45,10 +45,10 @@ namespace TemporalIK.Core.Calibration
 
         /// <summary>No offsets (devices are joints) for a body of the given head height.</summary>
         public static BodyCalibration Uncalibrated(float height) =>
-            new BodyCalibration(DeviceOffset.Identity, DeviceOffset.Identity, DeviceOffset.Identity, height, 0f);
+            new BodyCalibration(JointOffset.Identity, JointOffset.Identity, JointOffset.Identity, height, 0f);
 
         /// <summary>The offset for one device.</summary>
-        public DeviceOffset Offset(TrackerDevice device) =>
+        public JointOffset Offset(TrackerDevice device) =>
             device == TrackerDevice.Head ? Head : device == TrackerDevice.LeftHand ? LeftHand : RightHand;
 
         /// <summary>Joint poses for a frame of device poses; time and tracked flags are kept. Allocates nothing.</summary>

@@ -65,9 +65,9 @@ namespace TemporalIK.Core.Calibration
             var rightWrist = right.Position - rightDir * settings.GripToWrist;
 
             return new BodyCalibration(
-                DeviceOffset.Between(head, headJoint, facing),
-                DeviceOffset.Between(left, leftWrist, facing),
-                DeviceOffset.Between(right, rightWrist, facing),
+                JointOffset.Between(head, headJoint, facing),
+                JointOffset.Between(left, leftWrist, facing),
+                JointOffset.Between(right, rightWrist, facing),
                 headJoint.Y - settings.FloorHeight,
                 Vector3.Distance(leftWrist, rightWrist));
         }
