@@ -131,9 +131,12 @@ class DataSet:
             r, c, v = (np.asarray(value[k]) for k in ("rows", "columns", "values"))
         except (KeyError, TypeError, ValueError) as e:
             raise DataSetError(f"{where} must hold shape [rows, columns] and equal-length rows, columns, values ({e})") from None
-        if cols != self.output_size or rows % 3 or not (len(r) == len(c) == len(v)):
+        blocks = sum(1 for e in self.features["output"] if e.get("kind") == "rotation6d" and e.get("size") == 6)
+        width = self.output_size + 3 * blocks
+        if cols != width or rows % 3 or not (len(r) == len(c) == len(v)):
             raise DataSetError(f"{where}: shape {[rows, cols]} with {len(r)}/{len(c)}/{len(v)} entries; expected "
-                               f"[3 x joints, {self.output_size}] and as many rows, columns and values")
+                               f"[3 x joints, {width}] (the outputs and c = a x b of each of the {blocks} rotation6d "
+                               "blocks) and as many rows, columns and values")
         if len(r) and (r.min() < 0 or r.max() >= rows or c.min() < 0 or c.max() >= cols):
             raise DataSetError(f"{where}: an entry lies outside the shape {[rows, cols]}")
         m = np.zeros((rows, cols), dtype=np.float32)

@@ -89,9 +89,9 @@ def masked_loss(pred, target, mask, weights=None):
 
 class PositionLoss:
     """Squared joint position error, mean over joints, in units of `scale` body sizes. Positions come from the data
-    set's positionMap (computed by the C# layout) applied to the decoded outputs: every `rotation6d` block of the
-    layout is made orthonormal first (Gram-Schmidt, as model-format.md decodes it), so the loss cannot be lowered by
-    shrinking the rotation columns towards their mean, which the runtime's decode would undo."""
+    set's positionMap (computed by the C# layout) applied to the extended outputs: every `rotation6d` block made
+    orthonormal (Gram-Schmidt, as model-format.md decodes it; so the loss cannot be lowered by shrinking the columns
+    towards their mean, which the runtime's decode would undo), then each block's third column c = a x b appended."""
 
     def __init__(self, position_map, y_mean, y_std, scale, features):
         self.map_t = torch.from_numpy(position_map).t().contiguous()   # [F_out, 3 * joints]
@@ -103,8 +103,8 @@ class PositionLoss:
         self.b = torch.tensor([[o + 3, o + 4, o + 5] for o in blocks], dtype=torch.long).reshape(-1)
         self.blocks = len(blocks)
 
-    def decoded(self, yn):
-        """Raw outputs with each 6D block's two columns made orthonormal."""
+    def extended(self, yn):
+        """The map's input: raw outputs with each 6D block's two columns made orthonormal, then c = a x b of each block."""
         y = yn * self.y_std + self.y_mean
         if self.blocks == 0:
             return y
@@ -112,14 +112,15 @@ class PositionLoss:
         a = torch.nn.functional.normalize(y[..., self.a].reshape(shape), dim=-1, eps=1e-8)
         b = y[..., self.b].reshape(shape)
         b = torch.nn.functional.normalize(b - (a * b).sum(-1, keepdim=True) * a, dim=-1, eps=1e-8)
+        c = torch.cross(a, b, dim=-1)
         y = y.clone()
         y[..., self.a] = a.reshape(y.shape[:-1] + (-1,))
         y[..., self.b] = b.reshape(y.shape[:-1] + (-1,))
-        return y
+        return torch.cat([y, c.reshape(y.shape[:-1] + (-1,))], dim=-1)
 
     def per_frame(self, pred_n, target_n):
         """[batch, seq] mean squared joint distance / scale^2, and the mean joint distance in body sizes."""
-        p = (self.decoded(pred_n) - (target_n * self.y_std + self.y_mean)) @ self.map_t
+        p = (self.extended(pred_n) - self.extended(target_n)) @ self.map_t
         d2 = (p.reshape(*p.shape[:-1], -1, 3) ** 2).sum(-1)
         return d2.mean(-1) / self.scale ** 2, (d2 + 1e-12).sqrt().mean(-1)
 

@@ -167,48 +167,60 @@ class BadDataSets(Fixture):
 
 class Positions(Fixture):
     @staticmethod
-    def two_joint_map(outputs):
-        """Joint 0 at columns 0..2; joint 1 half of columns 3..5 beyond it (what C# writes for a bone of 0.5)."""
-        m = np.zeros((6, outputs), dtype=np.float32)
-        for a in range(3):
-            m[a, a] = m[3 + a, a] = 1.0
-            m[3 + a, 3 + a] = 0.5
-        return m
+    def layout(blocks):
+        """An output layout: a position, then `blocks` rotation6d blocks."""
+        out = [{"name": "Hips.position", "offset": 0, "size": 3, "kind": "position"}]
+        out += [{"name": f"J{i}.rotation", "offset": 3 + 6 * i, "size": 6, "kind": "rotation6d"} for i in range(blocks)]
+        return {"output": out}
+
+    def test_the_extended_output_is_orthonormal_with_its_third_column_appended(self):
+        loss = PositionLoss(np.zeros((3, 12), np.float32), np.zeros(9, np.float32), np.ones(9, np.float32), 0.1,
+                            self.layout(1))
+        y = torch.tensor([[[0.5, 1.0, 2.0, 2.0, 0.0, 0.0, 1.0, 1.0, 0.0]]])   # a = 2x, b = x + y
+        e = loss.extended(y)[0, 0].tolist()
+        self.assertEqual(e[:3], [0.5, 1.0, 2.0])
+        for got, want in zip(e[3:], [1, 0, 0, 0, 1, 0, 0, 0, 1]):
+            self.assertAlmostEqual(got, want, places=6)
 
     def test_the_position_loss_is_zero_on_the_target_and_scores_joint_distances_off_it(self):
-        y_std = np.full(8, 2.0, dtype=np.float32)
-        loss = PositionLoss(self.two_joint_map(8), y_std, scale=0.1)
-        target = torch.zeros(1, 1, 8)
+        # Joint 0 at the position columns; joint 1 hangs 0.5 along the block's b (y) column from it.
+        m = np.zeros((6, 12), np.float32)
+        for a in range(3):
+            m[a, a] = m[3 + a, a] = 1.0
+            m[3 + a, 6 + a] = 0.5
+        y_std = np.full(9, 2.0, dtype=np.float32)
+        loss = PositionLoss(m, np.zeros(9, np.float32), y_std, 0.1, self.layout(1))
+        target = torch.tensor([[[0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.5, 0.0]]])   # normalised: a = x, b = y raw
+        squared, distance = loss.per_frame(target.clone(), target)
+        self.assertAlmostEqual(float(squared), 0.0, places=10)
         pred = target.clone()
+        pred[0, 0, 0] = 0.05                                  # raw 0.1: both joints move 0.1 along x
+        pred[0, 0, 6], pred[0, 0, 7] = 0.5, 0.0               # b turns from y to x: joint 1 moves 0.5 (y -> x)
+        pred[0, 0, 3], pred[0, 0, 4] = 0.0, -0.5              # and a to -y, keeping a right-handed frame
         squared, distance = loss.per_frame(pred, target)
-        self.assertEqual(float(squared), 0.0)
-        pred[0, 0, 0] = 0.05                       # normalised; raw 0.1: both joints move 0.1 along x
-        pred[0, 0, 4] = 0.1                        # raw 0.2 on the bone's column: joint 1 moves 0.1 along y more
-        squared, distance = loss.per_frame(pred, target)
-        d1 = (0.1 ** 2 + 0.1 ** 2) ** 0.5
-        self.assertAlmostEqual(float(distance), (0.1 + d1) / 2, places=6)
-        self.assertAlmostEqual(float(squared), (0.01 + d1 ** 2) / 2 / 0.01, places=5)
-        mask = torch.ones(1, 1)
-        self.assertAlmostEqual(float(loss(pred, target, mask)), float(squared), places=6)
+        d1 = ((0.1 + 0.5) ** 2 + 0.5 ** 2) ** 0.5
+        self.assertAlmostEqual(float(distance), (0.1 + d1) / 2, places=5)
+        self.assertAlmostEqual(float(squared), (0.01 + d1 ** 2) / 2 / 0.01, places=4)
+        self.assertAlmostEqual(float(loss(pred, target, torch.ones(1, 1))), float(squared), places=5)
 
     def test_the_data_sets_position_map_is_read_dense(self):
         def add(d):
-            d["positionMap"] = {"shape": [6, 129], "rows": [0, 3, 3], "columns": [0, 0, 5], "values": [1.0, 1.0, 0.25]}
+            d["positionMap"] = {"shape": [6, 192], "rows": [0, 3, 3], "columns": [0, 0, 191], "values": [1.0, 1.0, 0.25]}
         ds = DataSet(self.copy_with(add))
-        self.assertEqual(ds.position_map.shape, (6, 129))
-        self.assertEqual(float(ds.position_map[3, 5]), 0.25)
+        self.assertEqual(ds.position_map.shape, (6, 192))
+        self.assertEqual(float(ds.position_map[3, 191]), 0.25)
         self.assertEqual(float(ds.position_map.sum()), 2.25)
         self.assertIsNone(DataSet(self.dir).position_map)
 
     def test_a_position_map_that_does_not_fit_the_outputs_is_refused(self):
         def wrong(d):
-            d["positionMap"] = {"shape": [6, 129], "rows": [6], "columns": [0], "values": [1.0]}
+            d["positionMap"] = {"shape": [6, 192], "rows": [6], "columns": [0], "values": [1.0]}
         with self.assertRaisesRegex(DataSetError, "positionMap: an entry lies outside the shape"):
             DataSet(self.copy_with(wrong))
 
         def short(d):
-            d["positionMap"] = {"shape": [6, 100], "rows": [], "columns": [], "values": []}
-        with self.assertRaisesRegex(DataSetError, r"positionMap: shape \[6, 100\]"):
+            d["positionMap"] = {"shape": [6, 129], "rows": [], "columns": [], "values": []}
+        with self.assertRaisesRegex(DataSetError, r"positionMap: shape \[6, 129\].*expected \[3 x joints, 192\]"):
             DataSet(self.copy_with(short))
 
     def test_training_with_a_position_loss_needs_the_map(self):

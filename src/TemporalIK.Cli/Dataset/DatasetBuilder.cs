@@ -489,19 +489,21 @@ namespace TemporalIK.Cli.Dataset
         {
             // The reference has body size 1 already (ReferenceSkeleton.Mean); dividing by its own size keeps that exact.
             var map = OutputPositionMap.Create(m_Layout, reference, BodySize.FromRestPose(reference));
+            int width = OutputPositionMap.ExtendedSize(m_Layout);
             var rows = new List<int>();
             var columns = new List<int>();
             var values = new List<float>();
             for (int i = 0; i < map.Length; i++)
             {
                 if (map[i] == 0) continue;
-                rows.Add(i / m_Layout.OutputSize);
-                columns.Add(i % m_Layout.OutputSize);
+                rows.Add(i / width);
+                columns.Add(i % width);
                 values.Add(map[i]);
             }
             return JsonValue.NewObject()
-                .Set("meaning", "joint positions in the heading frame, in body sizes, = map . output (x, y, z of each skeleton joint in order); exact but for the bones' forward (z) offsets")
-                .Set("shape", JsonValue.FromInts(new[] { OutputPositionMap.RowCount, m_Layout.OutputSize }))
+                .Set("meaning", "joint positions in the heading frame, in body sizes (x, y, z of each skeleton joint in order) = map . extended output")
+                .Set("extended", "the output with each rotation6d block made orthonormal (Gram-Schmidt), then c = a x b of each rotation6d block in output order")
+                .Set("shape", JsonValue.FromInts(new[] { OutputPositionMap.RowCount, width }))
                 .Set("rows", JsonValue.FromInts(rows.ToArray()))
                 .Set("columns", JsonValue.FromInts(columns.ToArray()))
                 .Set("values", JsonValue.FromFloats(values.ToArray()));

@@ -218,28 +218,29 @@ namespace TemporalIK.Tests.Tools
             Build(new DatasetOptions { Inputs = new[] { input }, Jobs = 1, Features = "paper" }, "paper");
             var json = JsonValue.ReadFile(Path.Combine(m_Work, "head", "dataset.json"));
             var map = json["positionMap"];
-            Assert.That(map["shape"].Items.Select(v => v.AsInt()), Is.EqualTo(new[] { 63, 129 }));
+            Assert.That(map["shape"].Items.Select(v => v.AsInt()), Is.EqualTo(new[] { 63, 192 }));
             var rows = map["rows"].Items.Select(v => v.AsInt()).ToArray();
             var columns = map["columns"].Items.Select(v => v.AsInt()).ToArray();
             var values = map["values"].Items.Select(v => (float)v.AsDouble()).ToArray();
             var y = NpyWriter.Read(Path.Combine(m_Work, "head", "y.npy"), out long frames, out _);
             float bodySize = (float)json["sequences"][0]["bodySize"].AsDouble();
 
-            // One take: the reference skeleton is the take's own, so map . target (in body sizes, times the take's
-            // body size) is each joint's position in the heading frame, but for the bones' forward offsets.
+            // One take: the reference skeleton is the take's own, so map . extended target (in body sizes, times the
+            // take's body size) is each joint's position in the heading frame.
             var motion = Core.Kinematics.MotionResampler.Resample(CanonicalMotionLoader.Load(Path.Combine(input, s_Takes[0])), 50);
             var set = new HeadAlignedFeatureSet { BodySize = bodySize };
             var synthesizer = new TrackerSynthesizer();
             var pose = new CanonicalPose(motion.Skeleton);
             var x = new float[set.InputSize];
-            double sum = 0, forward = 0;
-            for (int j = 1; j < 21; j++) forward += Math.Abs(motion.Skeleton.RestOffsets[j].Z);
+            double sum = 0;
+            var extended = new float[OutputPositionMap.ExtendedSize(set)];
             for (int f = 0; f < frames; f++)
             {
                 pose.SetFromMotion(motion, f);
                 set.EncodeInput(synthesizer.FromCanonicalPose(f / 50.0, pose.GlobalPositions, pose.GlobalRotations), x);
                 var mapped = new float[63];
-                for (int i = 0; i < values.Length; i++) mapped[rows[i]] += values[i] * y[f * 129 + columns[i]];
+                OutputPositionMap.Extend(set, y.AsSpan(f * 129, 129), extended);
+                for (int i = 0; i < values.Length; i++) mapped[rows[i]] += values[i] * extended[columns[i]];
                 for (int j = 0; j < 21; j++)
                 {
                     var expected = set.Heading.PointToLocal(pose.GlobalPositions[j]);
@@ -248,8 +249,7 @@ namespace TemporalIK.Tests.Tools
                 }
             }
             double mean = sum / (frames * 21);
-            Assert.That(mean, Is.LessThan(0.04), "mean joint distance (m) between the mapped and the true positions");
-            Assert.That(mean, Is.LessThan(forward / 21 * 2 + 0.005), "no more than the dropped forward offsets explain");
+            Assert.That(mean, Is.LessThan(1e-4), "mean joint distance (m) between the mapped and the true positions");
             Assert.That(JsonValue.ReadFile(Path.Combine(m_Work, "paper", "dataset.json")).TryGet("positionMap", out _), Is.False);
         }
 

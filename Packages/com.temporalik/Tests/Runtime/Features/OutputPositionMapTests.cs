@@ -10,27 +10,18 @@ namespace TemporalIK.Tests.Features
     public class OutputPositionMapTests
     {
         [Test]
-        public void OnASkeletonWithoutForwardOffsets_TheMapTimesTheTargetIsEveryJointsPositionInTheHeadingFrame()
+        public void TheMapTimesTheExtendedTarget_IsEveryJointsPositionInTheHeadingFrame()
         {
-            var skeleton = Flattened(CanonicalTestMotion.Skeleton());
-            double worst = WorstError(skeleton, out _);
+            double worst = WorstError(CanonicalTestMotion.Skeleton(), perturb: false);
             Assert.That(worst, Is.LessThan(1e-5), "body-size units");
         }
 
         [Test]
-        public void ForwardOffsets_AreTheOnlyError_AndItIsBoundedByTheirLengthOnTheChain()
+        public void OnAnOutputThatIsNoExactRotation_TheMapGivesThePositionsTheDecodeGives()
         {
-            var skeleton = CanonicalTestMotion.Skeleton();
-            float bodySize = BodySize.FromRestPose(skeleton);
-            WorstError(skeleton, out var perJoint);
-            for (int j = 0; j < CanonicalSkeleton.JointCount; j++)
-            {
-                float bound = 0;
-                for (int k = j; k > 0; k = CanonicalSkeleton.Parents[k]) bound += Math.Abs(skeleton.RestOffsets[k].Z);
-                Assert.That(perJoint[j], Is.LessThanOrEqualTo(bound / bodySize + 1e-5), CanonicalSkeleton.JointNames[j]);
-            }
-            Assert.That(perJoint[CanonicalSkeleton.Hips], Is.LessThan(1e-6), "the hips are read directly");
-            Assert.That(perJoint[CanonicalSkeleton.LeftToeBase], Is.GreaterThan(0), "the toe's forward offset is dropped");
+            // What a loss scores: a network's 6D columns are neither unit nor orthogonal; Extend decodes them as the runtime does.
+            double worst = WorstError(CanonicalTestMotion.Skeleton(), perturb: true);
+            Assert.That(worst, Is.LessThan(1e-5), "body-size units");
         }
 
         [Test]
@@ -38,8 +29,9 @@ namespace TemporalIK.Tests.Features
         {
             var layout = new HeadAlignedFeatureSet();
             var map = OutputPositionMap.Create(layout, CanonicalTestMotion.Skeleton(), 1.6f);
-            Assert.That(map.Length, Is.EqualTo(OutputPositionMap.RowCount * layout.OutputSize));
             Assert.That(OutputPositionMap.RowCount, Is.EqualTo(63));
+            Assert.That(OutputPositionMap.ExtendedSize(layout), Is.EqualTo(129 + 63), "the outputs, then each joint's third rotation column");
+            Assert.That(map.Length, Is.EqualTo(63 * 192));
         }
 
         [Test]
@@ -48,7 +40,7 @@ namespace TemporalIK.Tests.Features
             var paper = new PaperFeatureSet();
             Assert.That(OutputPositionMap.Supports(paper), Is.False);
             Assert.That(() => OutputPositionMap.Create(paper, CanonicalTestMotion.Skeleton(), 1.6f),
-                Throws.ArgumentException.With.Message.Contains("no linear position map"));
+                Throws.ArgumentException.With.Message.Contains("no position map"));
         }
 
         [Test]
@@ -59,30 +51,38 @@ namespace TemporalIK.Tests.Features
             Assert.That(() => OutputPositionMap.Create(layout, CanonicalTestMotion.Skeleton(), float.NaN), Throws.InstanceOf<ArgumentOutOfRangeException>());
         }
 
-        // Largest distance over a moving, turning test motion between map · target and the true heading-frame position.
-        static double WorstError(Skeleton skeleton, out double[] perJoint)
+        // Largest distance over a moving, turning test motion between map . extended output and the heading-frame
+        // position of each joint, for the targets themselves or for perturbed targets and the pose they decode to.
+        static double WorstError(Skeleton skeleton, bool perturb)
         {
             var motion = CanonicalTestMotion.Motion(skeleton, 80, seed: 5);
             var set = new HeadAlignedFeatureSet { BodySize = BodySize.FromRestPose(skeleton) };
             var map = OutputPositionMap.Create(set, skeleton, set.BodySize);
             var synthesizer = new TrackerSynthesizer();
             var pose = new CanonicalPose(skeleton);
+            var decoded = new CanonicalPose(skeleton);
             var input = new float[set.InputSize];
-            var target = new float[set.OutputSize];
-            perJoint = new double[CanonicalSkeleton.JointCount];
+            var output = new float[set.OutputSize];
+            var extended = new float[OutputPositionMap.ExtendedSize(set)];
+            var random = new Random(11);
             double worst = 0;
             for (int f = 0; f < motion.FrameCount; f++)
             {
                 set.EncodeInput(synthesizer.FromMotion(motion, f), input);
                 pose.SetFromMotion(motion, f);
-                set.EncodeTarget(pose, target);
+                set.EncodeTarget(pose, output);
+                if (perturb)
+                {
+                    for (int i = 0; i < output.Length; i++) output[i] = output[i] * (0.7f + 0.6f * (float)random.NextDouble()) + 0.1f * (float)(random.NextDouble() - 0.5);
+                    set.DecodeOutput(output, decoded);
+                }
+                var truth = perturb ? decoded : pose;
+                OutputPositionMap.Extend(set, output, extended);
                 for (int j = 0; j < CanonicalSkeleton.JointCount; j++)
                 {
-                    var expected = set.Heading.PointToLocal(pose.GlobalPositions[j]) / set.BodySize;
-                    var mapped = new Vector3(Row(map, 3 * j, target), Row(map, 3 * j + 1, target), Row(map, 3 * j + 2, target));
-                    double error = (mapped - expected).Length();
-                    perJoint[j] = Math.Max(perJoint[j], error);
-                    worst = Math.Max(worst, error);
+                    var expected = set.Heading.PointToLocal(truth.GlobalPositions[j]) / set.BodySize;
+                    var mapped = new Vector3(Row(map, 3 * j, extended), Row(map, 3 * j + 1, extended), Row(map, 3 * j + 2, extended));
+                    worst = Math.Max(worst, (mapped - expected).Length());
                 }
             }
             return worst;
@@ -93,13 +93,6 @@ namespace TemporalIK.Tests.Features
             float sum = 0;
             for (int c = 0; c < vector.Length; c++) sum += map[row * vector.Length + c] * vector[c];
             return sum;
-        }
-
-        static Skeleton Flattened(Skeleton skeleton)
-        {
-            var offsets = new Vector3[skeleton.JointCount];
-            for (int j = 0; j < offsets.Length; j++) offsets[j] = skeleton.RestOffsets[j] * new Vector3(1, 1, 0);
-            return new Skeleton(skeleton.JointNames, skeleton.Parents, offsets);
         }
     }
 }
