@@ -36,12 +36,22 @@ namespace TemporalIK.Unity
         [SerializeField, Tooltip("Scale the hips' floor position too: for playing mocap on a smaller or larger character, not for VR.")]
         bool m_ScaleHipsHorizontally;
 
+        [SerializeField, Tooltip("Write the leg bones. Off, or a source in upper-body (seated) mode, leaves them to the avatar's own animation.")]
+        bool m_ApplyLegs = true;
+
         readonly Transform[] m_Bones = new Transform[CanonicalSkeleton.JointCount];
         readonly System.Numerics.Quaternion[] m_Rotations = new System.Numerics.Quaternion[CanonicalSkeleton.JointCount];
         AvatarRestPose m_Rest;
         HumanoidRetargeter m_Retargeter;
         Skeleton m_RetargetedFrom;
         int m_SourceHips;
+
+        /// <summary>Whether the leg bones are written (they never are while the source leaves its legs to the app).</summary>
+        public bool ApplyLegs
+        {
+            get => m_ApplyLegs;
+            set => m_ApplyLegs = value;
+        }
 
         /// <summary>The driver or player whose poses the avatar takes.</summary>
         public PoseSource Source
@@ -175,9 +185,10 @@ namespace TemporalIK.Unity
             m_Retargeter.FromLocalRotations(m_Source.LocalRotations, m_Source.LocalPositions[m_SourceHips], m_Rotations, out var hips);
             var space = m_Source.PoseSpace;
             var spaceRotation = space != null ? space.rotation : Quaternion.identity;
+            bool legs = m_ApplyLegs && !m_Source.LegsLeftToApp;
             // Canonical joints are ordered parents first, so every bone is set after the bones above it.
             for (int j = 0; j < CanonicalSkeleton.JointCount; j++)
-                if (m_Retargeter.Drives(j) && m_Bones[j] != null)
+                if (m_Retargeter.Drives(j) && m_Bones[j] != null && (legs || !CanonicalSkeleton.IsLeg(j)))
                     m_Bones[j].rotation = spaceRotation * m_Rotations[j].ToUnity();
             if (m_ApplyHipsPosition && m_Bones[CanonicalSkeleton.Hips] != null)
                 m_Bones[CanonicalSkeleton.Hips].position = space != null ? space.TransformPoint(hips.ToUnity()) : hips.ToUnity();

@@ -30,5 +30,11 @@ namespace TemporalIK.Unity
 
         /// <summary>Increases by one each time a new pose is produced, so readers can skip unchanged frames.</summary>
         public int PoseVersion { get; protected set; }
+
+        /// <summary>
+        /// True when the source's legs are not meant to be shown (a seated or upper-body session): appliers leave the
+        /// leg bones to the avatar's own animation.
+        /// </summary>
+        public virtual bool LegsLeftToApp => false;
     }
 }

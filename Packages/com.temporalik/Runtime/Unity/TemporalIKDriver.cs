@@ -207,6 +207,9 @@ namespace TemporalIK.Unity
         /// <inheritdoc/>
         public override Transform PoseSpace => m_TrackingSpace;
 
+        /// <inheritdoc />
+        public override bool LegsLeftToApp => m_PostProcessing.BodyMode == BodyMode.UpperBody;
+
         /// <summary>
         /// Starts a T-pose capture: once the user has held still for <paramref name="holdSeconds"/>, the devices'
         /// mean pose is calibrated and used, and <see cref="Calibrated"/> or <see cref="CalibrationFailed"/> is raised.
