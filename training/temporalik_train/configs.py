@@ -36,15 +36,21 @@ class Config:
 
 BASELINE = Config(name="baseline")
 
-# Chosen by measurement on the real data set; see training/README.md for the figures.
+# Chosen by measurement on the real data set; see training/README.md for the figures. The shipped model is this
+# config on `dataset build ... --yaw-copies 4 --mirror --speed 0.8:1.25` data (the position loss needs its positionMap).
 DEFAULT = Config(
     name="default",
     hidden=128,
-    dropout=0.1,
+    dropout=0.2,
     lr=2e-3,
     lr_schedule="cosine-time",
     grad_clip=1.0,
     input_noise=0.02,
+    # The hips carry every joint and the thighs and shins the feet: their rotations weigh more.
+    loss_weights={"Hips.position": 3, "Hips.rotation": 3, "LeftUpLeg.rotation": 2, "RightUpLeg.rotation": 2,
+                  "LeftLeg.rotation": 2, "RightLeg.rotation": 2},
+    position_loss=1.0,
+    minutes=26.0,
 )
 
 # A few seconds end to end, for CI: proves the pipeline, not the model.

@@ -381,7 +381,8 @@ namespace TemporalIK.Tests.Inference.Batching
         {
             var settings = AvatarSettings.Default;
             settings.PostProcessing = true;
-            using var batch = Open(4, settings);
+            // The shipped model: the fixture's untrained arms never come within reach of the controllers.
+            using var batch = new BatchPosePredictor(ModelBytes(ShippedModel), ShippedModel, 4, settings);
             var slots = new List<AvatarSlot>();
             for (int i = 0; i < 4; i++) slots.Add(batch.Join(CalibrationOf(i)));
             Assert.That(slots[0].PostProcessing, Is.True);
@@ -405,10 +406,10 @@ namespace TemporalIK.Tests.Inference.Batching
                     slots[i].Calibration?.Apply(Frame(i, k - 1), out joints);
                     var pose = slots[i].Pose;
                     worstHead = Math.Max(worstHead, Vector3.Distance(pose.GlobalPositions[CanonicalSkeleton.Head], joints.Head.Position));
-                    // Where the arm reaches, and not while a pin fades back in after a dropout (Frame: 6 ticks in 400).
-                    float reach = pose.Skeleton.RestOffsets[CanonicalSkeleton.LeftForeArm].Length() + pose.Skeleton.RestOffsets[CanonicalSkeleton.LeftHand].Length();
-                    bool reachable = Vector3.Distance(pose.GlobalPositions[CanonicalSkeleton.LeftArm], joints.LeftHand.Position) < 0.95f * reach;
-                    if (joints.LeftHand.IsTracked && reachable && (k - 1 + i * 17) % 400 >= 6 + 20 && ++handsChecked > 0)
+                    // Where the processor says the arm reaches, and not while a pin fades back in after a dropout
+                    // (Frame drops the left hand for 6 ticks in 400).
+                    bool reached = slots[i].PostProcessor.Reached(TrackerDevice.LeftHand);
+                    if (joints.LeftHand.IsTracked && reached && (k - 1 + i * 17) % 400 >= 6 + 20 && ++handsChecked > 0)
                         worstHand = Math.Max(worstHand, Vector3.Distance(pose.GlobalPositions[CanonicalSkeleton.LeftHand], joints.LeftHand.Position));
                 }
             }
