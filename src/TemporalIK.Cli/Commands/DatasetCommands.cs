@@ -43,6 +43,7 @@ namespace TemporalIK.Cli.Commands
             var offsets = new Option<string>("--device-offsets") { Description = "JSON file of device offsets from the Head/LeftHand/RightHand joints (default: none)" };
             var scale = new Option<string>("--scale") { Description = "Overall body scale range of yaw copies, MIN:MAX", DefaultValueFactory = _ => "0.85:1.15" };
             var speed = new Option<string>("--speed") { Description = "Playback speed range of yaw copies, MIN:MAX (e.g. 0.8:1.25)", DefaultValueFactory = _ => "1:1" };
+            var dropouts = new Option<float>("--dropouts") { Description = "Simulated tracking losses per minute in each yaw copy (a device, or all three, lost for 0.1-1.5 s; inputs as the runtime's guard feeds them)", DefaultValueFactory = _ => 0f };
             var boneScale = new Option<float>("--bone-scale") { Description = "Largest relative bone length change of yaw copies", DefaultValueFactory = _ => 0.05f };
             var minFrames = new Option<int>("--min-frames") { Description = "Drop sequences shorter than this many ticks", DefaultValueFactory = _ => 32 };
             var jobs = new Option<int>("--jobs") { Description = "Files processed at once", DefaultValueFactory = _ => Environment.ProcessorCount };
@@ -51,7 +52,7 @@ namespace TemporalIK.Cli.Commands
 
             var cmd = new Command("build", "Synthesise trackers from BVH motion, encode features and targets, write .npy arrays and dataset.json.");
             cmd.Arguments.Add(inputs);
-            foreach (var o in new Option[] { output, fps, mirror, yawCopies, seed, features, offsets, scale, speed, boneScale, minFrames, jobs, strict, json })
+            foreach (var o in new Option[] { output, fps, mirror, yawCopies, seed, features, offsets, scale, speed, dropouts, boneScale, minFrames, jobs, strict, json })
                 cmd.Options.Add(o);
             cmd.SetAction(parse =>
             {
@@ -65,6 +66,7 @@ namespace TemporalIK.Cli.Commands
                     Seed = parse.GetValue(seed),
                     Features = parse.GetValue(features),
                     BoneScale = parse.GetValue(boneScale),
+                    DropoutsPerMinute = parse.GetValue(dropouts),
                     MinFrames = parse.GetValue(minFrames),
                     Jobs = parse.GetValue(jobs),
                     Strict = parse.GetValue(strict),
@@ -158,7 +160,7 @@ namespace TemporalIK.Cli.Commands
             summary.AddRow("sequences", result.Files.Sum(f => f.Sequences.Count).ToString());
             summary.AddRow("frames", $"{result.Rows:N0} at {options.FrameRate:0.##} Hz ({minutes:0.0} min)");
             summary.AddRow("features", $"{options.Features}: {result.InputSize} inputs, {result.OutputSize} outputs");
-            summary.AddRow("augmentation", $"{options.YawCopies} yaw copies{(options.SpeedMax > options.SpeedMin || options.SpeedMin != 1 ? $" at {options.SpeedMin:0.##}-{options.SpeedMax:0.##}x speed" : "")}{(options.Mirror ? ", mirrored" : "")}");
+            summary.AddRow("augmentation", $"{options.YawCopies} yaw copies{(options.SpeedMax > options.SpeedMin || options.SpeedMin != 1 ? $" at {options.SpeedMin:0.##}-{options.SpeedMax:0.##}x speed" : "")}{(options.DropoutsPerMinute > 0 ? $", {options.DropoutsPerMinute:0.#} tracking losses a minute" : "")}{(options.Mirror ? ", mirrored" : "")}");
             summary.AddRow("time", $"{result.Seconds:0.0} s");
             summary.AddRow("output", result.Written ? $"{Markup.Escape(options.Output)} ({result.Bytes / 1048576.0:0.0} MiB)" : "[red]nothing written[/]" + (options.Strict && result.RejectedFiles > 0 ? " (--strict and rejected files)" : " (no usable motion)"));
             AnsiConsole.Write(summary);

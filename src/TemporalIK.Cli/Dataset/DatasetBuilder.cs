@@ -13,6 +13,7 @@ using TemporalIK.Core.Kinematics;
 using TemporalIK.Core.Retargeting;
 using TemporalIK.Core.Serialization;
 using TemporalIK.Core.Tracking;
+using TemporalIK.Inference;
 
 namespace TemporalIK.Cli.Dataset
 {
@@ -42,6 +43,7 @@ namespace TemporalIK.Cli.Dataset
             if (options.YawCopies < 0) throw new ArgumentException($"--yaw-copies must be 0 or more, found {options.YawCopies}");
             if (!(options.ScaleMin > 0) || options.ScaleMax < options.ScaleMin) throw new ArgumentException($"the scale range {options.ScaleMin}..{options.ScaleMax} is not a positive range");
             if (!(options.SpeedMin > 0) || options.SpeedMax < options.SpeedMin || float.IsInfinity(options.SpeedMax)) throw new ArgumentException($"the speed range {options.SpeedMin}..{options.SpeedMax} is not a positive range");
+            if (!(options.DropoutsPerMinute >= 0) || float.IsInfinity(options.DropoutsPerMinute)) throw new ArgumentException($"--dropouts must be 0 or more per minute, found {options.DropoutsPerMinute}");
             if (!(options.BoneScale >= 0) || options.BoneScale >= 0.5f) throw new ArgumentException($"the bone scale must be in [0, 0.5), found {options.BoneScale}");
         }
 
@@ -74,6 +76,7 @@ namespace TemporalIK.Cli.Dataset
             public double YawDegrees { get; set; }
             public float Scale { get; set; }
             public float Speed { get; set; } = 1;
+            public int Dropouts { get; set; }
             internal float[] Inputs;
             internal float[] Targets;
         }
@@ -319,9 +322,11 @@ namespace TemporalIK.Cli.Dataset
                     if (timed.FrameCount < m_Options.MinFrames) continue; // a copy too short for a window: the take itself is kept
                     variant = MotionEdits.Reshape(timed, (float)(yaw * Math.PI / 180), scale, factors);
                 }
-                result.Sequences.Add(Encode(variant, result.File.Name, rig, segment, sourceStart, sourceEnd, false, yaw, scale, speed, set, synthesizer, pose));
+                // Drawn only when asked for, so builds without losses keep their random stream.
+                var losses = copy > 0 && m_Options.DropoutsPerMinute > 0 ? TrackingLosses.Draw(variant.FrameCount, variant.FrameRate, m_Options.DropoutsPerMinute, random) : null;
+                result.Sequences.Add(Encode(variant, result.File.Name, rig, segment, sourceStart, sourceEnd, false, yaw, scale, speed, losses, set, synthesizer, pose));
                 if (m_Options.Mirror)
-                    result.Sequences.Add(Encode(MotionEdits.Mirror(variant), result.File.Name, rig, segment, sourceStart, sourceEnd, true, yaw, scale, speed, set, synthesizer, pose));
+                    result.Sequences.Add(Encode(MotionEdits.Mirror(variant), result.File.Name, rig, segment, sourceStart, sourceEnd, true, yaw, scale, speed, TrackingLosses.Mirror(losses), set, synthesizer, pose));
             }
         }
 
@@ -333,7 +338,7 @@ namespace TemporalIK.Cli.Dataset
         }
 
         Sequence Encode(SkeletalMotion motion, string source, string rig, int segment, int sourceStart, int sourceEnd, bool mirrored,
-            double yaw, float scale, float speed, IFeatureSet set, TrackerSynthesizer synthesizer, CanonicalPose pose)
+            double yaw, float scale, float speed, byte[] losses, IFeatureSet set, TrackerSynthesizer synthesizer, CanonicalPose pose)
         {
             int frames = motion.FrameCount, inputs = set.InputSize, outputs = set.OutputSize;
             var sequence = new Sequence
@@ -349,10 +354,11 @@ namespace TemporalIK.Cli.Dataset
                 YawDegrees = yaw,
                 Scale = scale,
                 Speed = speed,
+                Dropouts = TrackingLosses.Count(losses),
                 Inputs = new float[frames * inputs],
                 Targets = new float[frames * outputs],
             };
-            EncodeMotion(motion, set, synthesizer, pose, sequence.Inputs, sequence.Targets);
+            EncodeMotion(motion, set, synthesizer, pose, sequence.Inputs, sequence.Targets, losses);
             return sequence;
         }
 
@@ -360,15 +366,29 @@ namespace TemporalIK.Cli.Dataset
         /// Inputs and targets of every frame of a canonical motion (rows of <c>set.InputSize</c> and <c>set.OutputSize</c>),
         /// with the body size from its rest pose: exactly what a model sees at run time, tick by tick from a reset.
         /// </summary>
-        public static void EncodeMotion(SkeletalMotion motion, IFeatureSet set, TrackerSynthesizer synthesizer, CanonicalPose pose, float[] inputs, float[] targets)
+        /// <para><paramref name="losses"/>: per frame, a bit (1 &lt;&lt; device) for each device reported lost then; the inputs of
+        /// such a take go through the runtime's <see cref="TrackerInputGuard"/>, as they would at run time.</para>
+        public static void EncodeMotion(SkeletalMotion motion, IFeatureSet set, TrackerSynthesizer synthesizer, CanonicalPose pose, float[] inputs, float[] targets, byte[] losses = null)
         {
             int ni = set.InputSize, no = set.OutputSize;
             set.Reset();
             set.BodySize = BodySize.FromRestPose(motion.Skeleton);
+            var guard = losses != null ? new TrackerInputGuard(set.BodySize) : null;
             for (int f = 0; f < motion.FrameCount; f++)
             {
                 pose.SetFromMotion(motion, f);
                 var frame = synthesizer.FromCanonicalPose(f / motion.FrameRate, pose.GlobalPositions, pose.GlobalRotations);
+                if (guard != null)
+                {
+                    for (int d = 0; d < 3; d++)
+                        if ((losses[f] & (1 << d)) != 0)
+                        {
+                            var lost = frame[(TrackerDevice)d];
+                            lost.IsTracked = false;
+                            frame[(TrackerDevice)d] = lost;
+                        }
+                    guard.Apply(frame, out frame, out _);
+                }
                 set.EncodeInput(frame, inputs.AsSpan(f * ni, ni));
                 set.EncodeTarget(pose, targets.AsSpan(f * no, no));
             }
@@ -440,7 +460,8 @@ namespace TemporalIK.Cli.Dataset
                     .Set("mirrored", s.Mirrored)
                     .Set("yawDegrees", Math.Round(s.YawDegrees, 3))
                     .Set("scale", s.Scale)
-                    .Set("speed", s.Speed));
+                    .Set("speed", s.Speed)
+                    .Set("dropouts", s.Dropouts));
 
             var issues = JsonValue.NewArray();
             foreach (var r in results)
@@ -465,6 +486,7 @@ namespace TemporalIK.Cli.Dataset
                     .Set("copies", "each yaw copy: root yaw uniform in [0, 360) degrees, overall scale uniform in scale, every bone length times 1 +- boneScale (left and right alike), playback speed uniform in speed; copy 0 is the take itself")
                     .Set("scale", JsonValue.FromFloats(new[] { m_Options.ScaleMin, m_Options.ScaleMax }))
                     .Set("speed", JsonValue.FromFloats(new[] { m_Options.SpeedMin, m_Options.SpeedMax }))
+                    .Set("dropoutsPerMinute", m_Options.DropoutsPerMinute)
                     .Set("boneScale", m_Options.BoneScale)
                     .Set("online", "x/z translation is left to the trainer (features.worldXZ)"))
                 .Set("repairs", JsonValue.NewObject()

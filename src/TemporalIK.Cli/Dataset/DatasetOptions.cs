@@ -40,6 +40,13 @@ namespace TemporalIK.Cli.Dataset
 
         public float SpeedMax { get; set; } = 1;
 
+        /// <summary>
+        /// Tracking losses per minute in each yaw copy (0: none): a device, or now and then all three, reports lost for
+        /// 0.1-1.5 s, and the inputs are what the runtime's <c>TrackerInputGuard</c> feeds then (extrapolated, then held),
+        /// while the targets stay the true pose: the network learns to carry on through a loss and to settle after it.
+        /// </summary>
+        public float DropoutsPerMinute { get; set; }
+
         /// <summary>Largest relative change of one bone's length in yaw copies (left and right alike).</summary>
         public float BoneScale { get; set; } = 0.05f;
 

@@ -254,6 +254,49 @@ namespace TemporalIK.Tests.Tools
         }
 
         [Test]
+        public void ASimulatedTrackingLoss_ChangesTheInputsWhileItLasts_AndNeverTheTargets()
+        {
+            var path = Path.Combine(TestData.RequireData("cmu-val"), s_Takes[0]);
+            var motion = MotionEdits.Slice(CanonicalMotionLoader.Load(BvhReader.Read(path), out _), 0, 150);
+            var resampled = Core.Kinematics.MotionResampler.Resample(motion, 50);
+            int frames = resampled.FrameCount;
+            var losses = new byte[frames];
+            for (int f = 20; f < 40; f++) losses[f] = 2; // the left hand, 0.4 s
+            var set = new HeadAlignedFeatureSet();
+            var x = new float[frames * 35];
+            var y = new float[frames * 129];
+            var xl = new float[frames * 35];
+            var yl = new float[frames * 129];
+            DatasetBuilder.EncodeMotion(resampled, set, new TrackerSynthesizer(), new CanonicalPose(resampled.Skeleton), x, y);
+            DatasetBuilder.EncodeMotion(resampled, set, new TrackerSynthesizer(), new CanonicalPose(resampled.Skeleton), xl, yl, losses);
+
+            // The true pose, lost or not (in the heading frame of the head, which went through the guard: float rounding).
+            Assert.That(CanonicalTestMotion.MaxDifference(yl, y), Is.LessThan(1e-5f), "targets");
+            int left = set.Inputs.First(i => i.Name == "leftHand.position").Offset;
+            for (int f = 0; f < frames; f++)
+            {
+                float difference = 0;
+                for (int c = 0; c < 35; c++) difference = Math.Max(difference, Math.Abs(xl[f * 35 + c] - x[f * 35 + c]));
+                if (f < 20 || f > 40) Assert.That(difference, Is.LessThan(1e-5f), $"frame {f}: outside the loss the inputs are the clean ones");
+                if (f >= 25 && f < 40) Assert.That(Math.Abs(xl[f * 35 + left] - x[f * 35 + left]) + Math.Abs(xl[f * 35 + left + 2] - x[f * 35 + left + 2]), Is.GreaterThan(1e-4f), $"frame {f}: the lost hand is held, not seen");
+            }
+        }
+
+        [Test]
+        public void TrackingLossSchedules_HaveTheirRate_AndTheirLengths_AndMirrorTheHands()
+        {
+            var random = new Random(3);
+            var mask = TrackingLosses.Draw(50 * 600, 50, 6, random); // ten minutes at six a minute
+            int count = TrackingLosses.Count(mask);
+            Assert.That(count, Is.InRange(40, 80), "about 60 losses");
+            int run = 0, longest = 0;
+            foreach (byte m in mask) { run = m != 0 ? run + 1 : 0; longest = Math.Max(longest, run); }
+            Assert.That(longest, Is.LessThanOrEqualTo(2 * 75 + 1), "a loss lasts at most 1.5 s (two may touch)");
+            Assert.That(TrackingLosses.Mirror(new byte[] { 1, 2, 4, 7, 6 }), Is.EqualTo(new byte[] { 1, 4, 2, 7, 6 }));
+            Assert.That(TrackingLosses.Mirror(null), Is.Null);
+        }
+
+        [Test]
         public void SynthCommand_WritesARecordingTheReaderAccepts()
         {
             var path = Path.Combine(TestData.RequireData("cmu-val"), s_Takes[0]);
