@@ -6,7 +6,8 @@ namespace TemporalIK.Inference
 {
     /// <summary>
     /// Keeps unusable device samples away from the model: a sample that is not tracked, or has a NaN or infinite
-    /// component, or a rotation of (near) zero length, is replaced by the device's last good pose, moved on by
+    /// component, or a rotation of (near) zero length, or a hand farther from the tracked head than 0.9 body sizes
+    /// (no arm reaches that far: a controller that glitches to the origin), is replaced by the device's last good pose, moved on by
     /// its last velocity for <see cref="ExtrapolationSeconds"/> (decaying, so it never runs away) and then held.
     /// A device with no good sample yet gets a stand-in: the head at body height, a hand hanging beside the head.
     /// Every output is finite, and the status of each device says which of these happened.
@@ -24,6 +25,7 @@ namespace TemporalIK.Inference
         const double MaxVelocityInterval = 0.2; // samples further apart than this give no velocity
         const float MaxSpeed = 10f;             // m/s; faster "motion" between two samples is a glitch
         const float MaxCoordinate = 1e4f;       // metres; beyond this a position is garbage, not motion
+        const float MaxHandReach = 0.9f;        // body sizes from the head: an arm reaches about 0.7
 
         struct DeviceState
         {
@@ -91,6 +93,12 @@ namespace TemporalIK.Inference
             var right = raw.RightHand;
             clean.Time = time;
             status = default;
+            // A hand farther from a usable head than any arm reaches is a glitch (a controller reported at the origin).
+            if (IsUsable(head))
+            {
+                if (IsUsable(left) && Vector3.Distance(left.Position, head.Position) > MaxHandReach * m_BodySize) left.IsTracked = false;
+                if (IsUsable(right) && Vector3.Distance(right.Position, head.Position) > MaxHandReach * m_BodySize) right.IsTracked = false;
+            }
             bool leftUsable = IsUsable(left), rightUsable = IsUsable(right);
 
             if (!Update(ref m_Head, head, time, out clean.Head, out status.Head))

@@ -26,7 +26,7 @@ namespace TemporalIK.Tests.Reliability.Soak
         const int WarmUpTicks = 1000;
         const float RecoveredMetres = 0.02f; // every joint within 2 cm of the clean run's
         // 1.2 s at 50 Hz. The 2 x 128 model trained with the position loss (0.2.0) settles more slowly than its
-        // predecessor after a fault: worst 51 ticks here (one fault of 360) against 38, hence not a round second.
+        // predecessor after a fault: worst 49 ticks here against 38, too close to a round second to hold it.
         const int RecoveryLimitTicks = 60;
 
         static string ModelPath(out string which)

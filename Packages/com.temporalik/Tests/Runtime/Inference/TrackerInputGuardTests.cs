@@ -138,6 +138,20 @@ namespace TemporalIK.Tests.Inference
         }
 
         [Test]
+        public void AHandFartherFromTheHeadThanAnyArmReaches_IsAGlitch_AndIsHeld()
+        {
+            var guard = new TrackerInputGuard(1.6f, extrapolationSeconds: 0);
+            var good = Frame(0);
+            guard.Apply(good, out _, out _);
+            var glitch = Frame(0.02);
+            glitch.LeftHand.Position = new Vector3(0, 0, 1.5f); // 2.2 m from the head; 0.9 body sizes is 1.44 m
+            guard.Apply(glitch, out var clean, out var status);
+            Assert.That(status.LeftHand, Is.EqualTo(TrackingStatus.Held));
+            Assert.That(clean.LeftHand.Position, Is.EqualTo(good.LeftHand.Position));
+            Assert.That(status.RightHand, Is.EqualTo(TrackingStatus.Tracked), "the other hand, in reach, is used");
+        }
+
+        [Test]
         public void ANaNTimeDoesNotPoisonTheOutput()
         {
             var guard = new TrackerInputGuard(1.6f);
