@@ -174,7 +174,7 @@ namespace TemporalIK.Inference
                     throw skeletonJson.Error($"joint {j} is {skeleton.JointNames[j]} (parent {skeleton.Parents[j]}); the canonical skeleton has " +
                                              $"{CanonicalSkeleton.JointNames[j]} (parent {CanonicalSkeleton.Parents[j]}) there");
             }
-            if (!(bodySize > 0.5f && bodySize < 3f))
+            if (!BodySize.IsPlausible(bodySize))
                 throw skeletonJson["bodySize"].Error($"expected a reference body size (standing head height) between 0.5 and 3 metres, found {bodySize}");
 
             return new ModelMetadata(modelName, json, version, frameRate, features, set.Name, set.InputSize, set.OutputSize,

@@ -37,7 +37,7 @@ namespace TemporalIK.Unity
             get => m_Height;
             set
             {
-                if (!(value > 0.5f && value < 3f)) throw new ArgumentOutOfRangeException(nameof(value), value, "standing head height must be between 0.5 and 3 metres");
+                if (!Core.Features.BodySize.IsPlausible(value)) throw new ArgumentOutOfRangeException(nameof(value), value, "standing head height must be between 0.5 and 3 metres");
                 m_Height = value;
             }
         }

@@ -11,7 +11,7 @@ namespace TemporalIK.Core.Calibration
     {
         public BodyCalibration(JointOffset head, JointOffset leftHand, JointOffset rightHand, float height, float armSpan)
         {
-            if (!(height > 0.5f && height < 3f))
+            if (!Features.BodySize.IsPlausible(height))
                 throw new ArgumentOutOfRangeException(nameof(height), height, "standing head height must be between 0.5 and 3 metres");
             if (!(armSpan >= 0f && armSpan < 4f))
                 throw new ArgumentOutOfRangeException(nameof(armSpan), armSpan, "arm span must be between 0 and 4 metres");

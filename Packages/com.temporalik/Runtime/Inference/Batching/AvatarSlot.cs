@@ -437,7 +437,7 @@ namespace TemporalIK.Inference.Batching
 
         void SetBodySize(float value)
         {
-            if (!(value > 0.5f && value < 3f))
+            if (!Core.Features.BodySize.IsPlausible(value))
                 throw new ArgumentOutOfRangeException(nameof(value), value, "body size (standing head height) must be between 0.5 and 3 metres");
             if (value == m_BodySize && m_Features.BodySize == value) return;
             m_BodySize = value;
