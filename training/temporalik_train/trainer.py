@@ -153,8 +153,9 @@ def validate_windows(net, dataset, cfg, positions=None):
 @torch.no_grad()
 def validate_sequences(net, dataset, max_batch=64, positions=None, position_weight=0.0):
     """Loss over whole recordings run from zero state, frame after frame: what the runtime does with carried state.
-    Sequences are padded at their end (causal, so padding never changes valid outputs). With `positions`, returns
-    (loss including the weighted position term, mean joint position error in body sizes)."""
+    Sequences are padded at their end (causal, so padding never changes valid outputs). Returns (loss, mean joint
+    position error in body sizes); with `positions` the loss includes the weighted position term, without it the
+    error is NaN."""
     net.eval()
     order = sorted(range(len(dataset.sequences)), key=lambda i: -dataset.sequences[i][1])
     total, count, distance = 0.0, 0, 0.0
@@ -175,7 +176,7 @@ def validate_sequences(net, dataset, max_batch=64, positions=None, position_weig
             distance += float((dist * mt).sum())
         total += float((err * mt).sum())
         count += int(m.sum())
-    return (total / count, distance / count) if positions is not None else total / count
+    return total / count, (distance / count if positions is not None else math.nan)
 
 
 def unique_names(datasets):
@@ -347,11 +348,10 @@ def train(args):
             seq_losses = []
             for name, v in zip(val_names, val_sets):
                 row[f"{name}/windows"] = validate_windows(net, v, cfg, positions)
+                row[f"{name}/sequences"], distance = validate_sequences(
+                    net, v, positions=positions, position_weight=cfg.position_loss)
                 if positions is not None:
-                    row[f"{name}/sequences"], row[f"{name}/positions"] = validate_sequences(
-                        net, v, positions=positions, position_weight=cfg.position_loss)
-                else:
-                    row[f"{name}/sequences"] = validate_sequences(net, v)
+                    row[f"{name}/positions"] = distance
                 seq_losses.append(row[f"{name}/sequences"])
             criterion = float(np.mean(seq_losses)) if seq_losses else train_loss
         val_seconds = time.time() - t_val
