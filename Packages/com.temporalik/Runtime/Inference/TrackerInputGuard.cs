@@ -88,20 +88,17 @@ namespace TemporalIK.Inference
         public void Apply(in TrackerFrame raw, out TrackerFrame clean, out DeviceTracking status)
         {
             double time = IsFinite(raw.Time) ? raw.Time : LatestTime();
-            var head = raw.Head;
+            var head = raw.Head; // copies: raw and clean may be one variable
             var left = raw.LeftHand;
             var right = raw.RightHand;
             clean.Time = time;
             status = default;
             // A hand farther from a usable head than any arm reaches is a glitch (a controller reported at the origin).
-            if (IsUsable(head))
-            {
-                if (IsUsable(left) && Vector3.Distance(left.Position, head.Position) > MaxHandReach * m_BodySize) left.IsTracked = false;
-                if (IsUsable(right) && Vector3.Distance(right.Position, head.Position) > MaxHandReach * m_BodySize) right.IsTracked = false;
-            }
-            bool leftUsable = IsUsable(left), rightUsable = IsUsable(right);
+            bool headUsable = IsUsable(head);
+            bool leftUsable = IsUsable(left) && (!headUsable || WithinReach(left, head));
+            bool rightUsable = IsUsable(right) && (!headUsable || WithinReach(right, head));
 
-            if (!Update(ref m_Head, head, time, out clean.Head, out status.Head))
+            if (!Update(ref m_Head, head, headUsable, time, out clean.Head, out status.Head))
             {
                 // Stand-in head: body height, above the tracked hands if there are any.
                 var at = new Vector3(0, m_BodySize, 0);
@@ -110,16 +107,19 @@ namespace TemporalIK.Inference
                 else if (rightUsable) at = new Vector3(right.Position.X, m_BodySize, right.Position.Z);
                 clean.Head = new TrackerPose(at, Quaternion.Identity);
             }
-            if (!Update(ref m_Left, left, time, out clean.LeftHand, out status.LeftHand))
+            if (!Update(ref m_Left, left, leftUsable, time, out clean.LeftHand, out status.LeftHand))
                 clean.LeftHand = HandBesideHead(clean.Head, -1);
-            if (!Update(ref m_Right, right, time, out clean.RightHand, out status.RightHand))
+            if (!Update(ref m_Right, right, rightUsable, time, out clean.RightHand, out status.RightHand))
                 clean.RightHand = HandBesideHead(clean.Head, +1);
         }
 
+        bool WithinReach(in TrackerPose hand, in TrackerPose head) =>
+            Vector3.Distance(hand.Position, head.Position) <= MaxHandReach * m_BodySize;
+
         // Returns false when the device has never had a good sample (status Missing, pose to be stood in).
-        bool Update(ref DeviceState state, in TrackerPose sample, double time, out TrackerPose pose, out TrackingStatus status)
+        bool Update(ref DeviceState state, in TrackerPose sample, bool usable, double time, out TrackerPose pose, out TrackingStatus status)
         {
-            if (IsUsable(sample))
+            if (usable)
             {
                 pose = new TrackerPose(sample.Position, Quaternion.Normalize(sample.Rotation));
                 double dt = time - state.LastTime;
