@@ -7,7 +7,8 @@ namespace TemporalIK.Inference
     /// <summary>
     /// Keeps unusable device samples away from the model: a sample that is not tracked, or has a NaN or infinite
     /// component, or a rotation of (near) zero length, or a hand farther from the tracked head than 0.9 body sizes
-    /// (no arm reaches that far: a controller that glitches to the origin), is replaced by the device's last good pose, moved on by
+    /// (no arm reaches that far: a controller that glitches to the origin), or a head that far from both tracked hands
+    /// while they are within two such reaches of each other (a headset that glitches), is replaced by the device's last good pose, moved on by
     /// its last velocity for <see cref="ExtrapolationSeconds"/> (decaying, so it never runs away) and then held.
     /// A device with no good sample yet gets a stand-in: the head at body height, a hand hanging beside the head.
     /// Every output is finite, and the status of each device says which of these happened.
@@ -93,10 +94,20 @@ namespace TemporalIK.Inference
             var right = raw.RightHand;
             clean.Time = time;
             status = default;
-            // A hand farther from a usable head than any arm reaches is a glitch (a controller reported at the origin).
+            // A device farther from the others than any arm reaches is a glitch (reported at the origin, say): a hand
+            // out of reach of a usable head, or a head out of reach of both tracked hands (which then stay usable).
             bool headUsable = IsUsable(head);
-            bool leftUsable = IsUsable(left) && (!headUsable || WithinReach(left, head));
-            bool rightUsable = IsUsable(right) && (!headUsable || WithinReach(right, head));
+            bool leftUsable = IsUsable(left), rightUsable = IsUsable(right);
+            if (headUsable)
+            {
+                bool leftInReach = leftUsable && WithinReach(left, head), rightInReach = rightUsable && WithinReach(right, head);
+                if (leftUsable && rightUsable && !leftInReach && !rightInReach && WithinReach(left, right, 2)) headUsable = false;
+                else
+                {
+                    leftUsable = leftInReach;
+                    rightUsable = rightInReach;
+                }
+            }
 
             if (!Update(ref m_Head, head, headUsable, time, out clean.Head, out status.Head))
             {
@@ -113,8 +124,8 @@ namespace TemporalIK.Inference
                 clean.RightHand = HandBesideHead(clean.Head, +1);
         }
 
-        bool WithinReach(in TrackerPose hand, in TrackerPose head) =>
-            Vector3.Distance(hand.Position, head.Position) <= MaxHandReach * m_BodySize;
+        bool WithinReach(in TrackerPose a, in TrackerPose b, float reaches = 1) =>
+            Vector3.Distance(a.Position, b.Position) <= reaches * MaxHandReach * m_BodySize;
 
         // Returns false when the device has never had a good sample (status Missing, pose to be stood in).
         bool Update(ref DeviceState state, in TrackerPose sample, bool usable, double time, out TrackerPose pose, out TrackingStatus status)

@@ -152,6 +152,51 @@ namespace TemporalIK.Tests.Inference
         }
 
         [Test]
+        public void AHeadFartherFromBothHandsThanAnyArmReaches_IsAGlitch_AndIsHeld_WhileTheHandsAreUsed()
+        {
+            var guard = new TrackerInputGuard(1.6f, extrapolationSeconds: 0);
+            var good = Frame(0, x: 2);
+            guard.Apply(good, out _, out _);
+            var glitch = Frame(0.02, x: 2);
+            glitch.Head.Position = Vector3.Zero; // a headset reported at the origin, on the floor: 2 m from the hands (reach: 1.44 m)
+            guard.Apply(glitch, out var clean, out var status);
+            Assert.That(status.Head, Is.EqualTo(TrackingStatus.Held));
+            Assert.That(clean.Head.Position, Is.EqualTo(good.Head.Position));
+            Assert.That(status.LeftHand, Is.EqualTo(TrackingStatus.Tracked), "the hands agree with each other: they are used");
+            Assert.That(status.RightHand, Is.EqualTo(TrackingStatus.Tracked));
+            Assert.That(clean.LeftHand.Position, Is.EqualTo(glitch.LeftHand.Position));
+        }
+
+        [Test]
+        public void AllThreeDevicesMovedTogether_AreARecentre_NotAGlitch()
+        {
+            var guard = new TrackerInputGuard(1.6f, extrapolationSeconds: 0);
+            guard.Apply(Frame(0), out _, out _);
+            var moved = Frame(0.02, x: 5); // the tracking space recentred: everything 5 m to the side
+            guard.Apply(moved, out var clean, out var status);
+            Assert.That(status.Head, Is.EqualTo(TrackingStatus.Tracked));
+            Assert.That(status.LeftHand, Is.EqualTo(TrackingStatus.Tracked));
+            Assert.That(status.RightHand, Is.EqualTo(TrackingStatus.Tracked));
+            Assert.That(clean.Head.Position, Is.EqualTo(moved.Head.Position));
+        }
+
+        [Test]
+        public void WithOnlyOneHandTracked_AFarHeadIsPassed_AndTheHandIsHeld()
+        {
+            // One hand cannot outvote the head: the hand is the one treated as the glitch.
+            var guard = new TrackerInputGuard(1.6f, extrapolationSeconds: 0);
+            var good = Frame(0, x: 2);
+            guard.Apply(good, out _, out _);
+            var frame = Frame(0.02, x: 2);
+            frame.Head.Position = Vector3.Zero;
+            frame.RightHand.IsTracked = false;
+            guard.Apply(frame, out var clean, out var status);
+            Assert.That(status.Head, Is.EqualTo(TrackingStatus.Tracked));
+            Assert.That(clean.Head.Position, Is.EqualTo(Vector3.Zero));
+            Assert.That(status.LeftHand, Is.EqualTo(TrackingStatus.Held));
+        }
+
+        [Test]
         public void ANaNTimeDoesNotPoisonTheOutput()
         {
             var guard = new TrackerInputGuard(1.6f);
