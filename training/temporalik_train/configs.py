@@ -42,6 +42,9 @@ DEFAULT = Config(
     name="default",
     hidden=128,
     dropout=0.2,
+    # Smaller batches: 4x the optimizer steps for about the same samples per second on a CPU (0.28 s per step
+    # against 1.3 s at 512); the 26-minute budget is step-bound (0.3.0: -0.5 cm on cmu-val against 512).
+    batch=128,
     lr=2e-3,
     lr_schedule="cosine-time",
     grad_clip=1.0,

@@ -50,15 +50,15 @@ namespace TemporalIK.Inference.Batching
         public int BufferCapacity;
 
         /// <summary>
-        /// The defaults: a 0.5 s hold and a 0.5 s fade at 50 Hz (25 + 25 ticks: measured with the shipped 2 x 128 model
-        /// on cmu-val, an avatar joining from zero state is within 1 cm of a warmed-up one after 27 ticks in half the
-        /// joins and 49 in nine of ten; see Documentation~/multiplayer.md), smoothing as the single-avatar driver
+        /// The defaults: a 0.7 s hold and a 0.6 s fade at 50 Hz (35 + 30 ticks: measured with the shipped 2 x 128 model
+        /// (0.3.0) on cmu-val, an avatar joining from zero state is within 1 cm of a warmed-up one after 36 ticks in half
+        /// the joins and 63 in nine of ten; see Documentation~/multiplayer.md), smoothing as the single-avatar driver
         /// (1.5 Hz, 0.5), an 80 ms network delay, 0.25 s longest gap, 64 samples.
         /// </summary>
         public static AvatarSettings Default => new AvatarSettings
         {
-            WarmUpHoldTicks = 25,
-            WarmUpFadeTicks = 25,
+            WarmUpHoldTicks = 35,
+            WarmUpFadeTicks = 30,
             Smoothing = true,
             SmoothingCutoff = 1.5f,
             SmoothingBeta = 0.5f,
