@@ -8,8 +8,9 @@ namespace TemporalIK.Inference
     /// Keeps unusable device samples away from the model: a sample that is not tracked, or has a NaN or infinite
     /// component, or a rotation of (near) zero length, or a hand farther from the tracked head than 0.9 body sizes
     /// (no arm reaches that far: a controller that glitches to the origin), or a head that far from both tracked hands
-    /// while they are within two such reaches of each other (a headset that glitches), is replaced by the device's last good pose, moved on by
-    /// its last velocity for <see cref="ExtrapolationSeconds"/> (decaying, so it never runs away) and then held.
+    /// while they are within two such reaches of each other (a headset that glitches), is replaced by the device's
+    /// last good pose, moved on by its last velocity for <see cref="ExtrapolationSeconds"/> (decaying, so it never
+    /// runs away) and then held.
     /// A device with no good sample yet gets a stand-in: the head at body height, a hand hanging beside the head.
     /// Every output is finite, and the status of each device says which of these happened.
     /// </summary>
