@@ -96,7 +96,9 @@ namespace TemporalIK.Tests.Tools
         public void RenderRefusesFramesOutsideTheMotion()
         {
             var png = Path.Combine(m_Dir, "strip.png");
-            Assert.That(Run("render", m_Clip, "-o", png, "--frames", "0,99999999"), Is.Not.EqualTo(0));
+            var errors = new StringWriter();
+            Assert.That(Program.Run(new[] { "render", m_Clip, "-o", png, "--frames", "0,99999999" }, errors), Is.EqualTo(2));
+            Assert.That(errors.ToString(), Does.StartWith("error: ").And.Contain("99999999").And.Contain("--frames"));
             Assert.That(File.Exists(png), Is.False);
         }
 
