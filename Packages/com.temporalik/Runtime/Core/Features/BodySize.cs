@@ -11,16 +11,16 @@ namespace TemporalIK.Core.Features
     /// </summary>
     public static class BodySize
     {
-        /// <summary>
-        /// Head joint height above the lowest joint of the rest pose (rest offsets, identity rotations). The
-        /// skeleton's joints stand in for the soles: on the canonical skeleton the lowest are the toe bases.
-        /// </summary>
         /// <summary>Shortest and tallest standing head height (metres) a wearer, a calibration or a model may state.</summary>
         public const float MinMetres = 0.5f, MaxMetres = 3f;
 
         /// <summary>True for a body size strictly between <see cref="MinMetres"/> and <see cref="MaxMetres"/> (false for NaN).</summary>
         public static bool IsPlausible(float metres) => metres > MinMetres && metres < MaxMetres;
 
+        /// <summary>
+        /// Head joint height above the lowest joint of the rest pose (rest offsets, identity rotations). The
+        /// skeleton's joints stand in for the soles: on the canonical skeleton the lowest are the toe bases.
+        /// </summary>
         public static float FromRestPose(Skeleton skeleton)
         {
             if (skeleton == null) throw new ArgumentNullException(nameof(skeleton));

@@ -45,13 +45,13 @@ namespace TemporalIK.Core.Kinematics
             LeftUpLeg, LeftLeg, LeftFoot, LeftToeBase,
         };
 
-        /// <summary>The canonical hierarchy with the given rest offsets (one per joint, in the order above, runtime space).</summary>
         /// <summary>
         /// True for the joints below the hips (UpLeg, Leg, Foot, ToeBase of each side): what a seated or upper-body app
         /// poses itself. Canonical joints are ordered so that these are the last eight.
         /// </summary>
         public static bool IsLeg(int joint) => joint >= LeftUpLeg && joint < JointCount;
 
+        /// <summary>The canonical hierarchy with the given rest offsets (one per joint, in the order above, runtime space).</summary>
         public static Skeleton Create(IReadOnlyList<Vector3> restOffsets)
         {
             if (restOffsets == null || restOffsets.Count != JointCount)
