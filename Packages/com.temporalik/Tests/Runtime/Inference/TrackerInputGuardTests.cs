@@ -19,6 +19,22 @@ namespace TemporalIK.Tests.Inference
             };
         }
 
+        /// <summary>A guard that holds lost devices at once (no extrapolation) and has seen <paramref name="good"/>.</summary>
+        static TrackerInputGuard GuardThatSaw(in TrackerFrame good)
+        {
+            var guard = new TrackerInputGuard(1.6f, extrapolationSeconds: 0);
+            guard.Apply(good, out _, out _);
+            return guard;
+        }
+
+        /// <summary>The next tick of <see cref="Frame"/> with the headset reported at the origin, on the floor.</summary>
+        static TrackerFrame HeadAtOrigin(double time, float x)
+        {
+            var frame = Frame(time, x);
+            frame.Head.Position = Vector3.Zero;
+            return frame;
+        }
+
         static void AssertFinite(in TrackerFrame f)
         {
             foreach (TrackerDevice d in new[] { TrackerDevice.Head, TrackerDevice.LeftHand, TrackerDevice.RightHand })
@@ -47,8 +63,7 @@ namespace TemporalIK.Tests.Inference
         [TestCase(float.NegativeInfinity)]
         public void ANonFinitePositionIsReplacedByTheLastGoodPose(float bad)
         {
-            var guard = new TrackerInputGuard(1.6f, extrapolationSeconds: 0);
-            guard.Apply(Frame(0), out _, out _);
+            var guard = GuardThatSaw(Frame(0));
             var frame = Frame(0.02, 0.5f);
             frame.LeftHand.Position = new Vector3(bad, 1, 0);
             guard.Apply(frame, out var clean, out var status);
@@ -140,9 +155,8 @@ namespace TemporalIK.Tests.Inference
         [Test]
         public void AHandFartherFromTheHeadThanAnyArmReaches_IsAGlitch_AndIsHeld()
         {
-            var guard = new TrackerInputGuard(1.6f, extrapolationSeconds: 0);
             var good = Frame(0);
-            guard.Apply(good, out _, out _);
+            var guard = GuardThatSaw(good);
             var glitch = Frame(0.02);
             glitch.LeftHand.Position = new Vector3(0, 0, 1.5f); // 2.2 m from the head; 0.9 body sizes is 1.44 m
             guard.Apply(glitch, out var clean, out var status);
@@ -154,11 +168,9 @@ namespace TemporalIK.Tests.Inference
         [Test]
         public void AHeadFartherFromBothHandsThanAnyArmReaches_IsAGlitch_AndIsHeld_WhileTheHandsAreUsed()
         {
-            var guard = new TrackerInputGuard(1.6f, extrapolationSeconds: 0);
             var good = Frame(0, x: 2);
-            guard.Apply(good, out _, out _);
-            var glitch = Frame(0.02, x: 2);
-            glitch.Head.Position = Vector3.Zero; // a headset reported at the origin, on the floor: 2 m from the hands (reach: 1.44 m)
+            var guard = GuardThatSaw(good);
+            var glitch = HeadAtOrigin(0.02, x: 2); // 2 m from the hands (reach: 1.44 m)
             guard.Apply(glitch, out var clean, out var status);
             Assert.That(status.Head, Is.EqualTo(TrackingStatus.Held));
             Assert.That(clean.Head.Position, Is.EqualTo(good.Head.Position));
@@ -170,8 +182,7 @@ namespace TemporalIK.Tests.Inference
         [Test]
         public void AllThreeDevicesMovedTogether_AreARecentre_NotAGlitch()
         {
-            var guard = new TrackerInputGuard(1.6f, extrapolationSeconds: 0);
-            guard.Apply(Frame(0), out _, out _);
+            var guard = GuardThatSaw(Frame(0));
             var moved = Frame(0.02, x: 5); // the tracking space recentred: everything 5 m to the side
             guard.Apply(moved, out var clean, out var status);
             Assert.That(status.Head, Is.EqualTo(TrackingStatus.Tracked));
@@ -184,11 +195,8 @@ namespace TemporalIK.Tests.Inference
         public void WithOnlyOneHandTracked_AFarHeadIsPassed_AndTheHandIsHeld()
         {
             // One hand cannot outvote the head: the hand is the one treated as the glitch.
-            var guard = new TrackerInputGuard(1.6f, extrapolationSeconds: 0);
-            var good = Frame(0, x: 2);
-            guard.Apply(good, out _, out _);
-            var frame = Frame(0.02, x: 2);
-            frame.Head.Position = Vector3.Zero;
+            var guard = GuardThatSaw(Frame(0, x: 2));
+            var frame = HeadAtOrigin(0.02, x: 2);
             frame.RightHand.IsTracked = false;
             guard.Apply(frame, out var clean, out var status);
             Assert.That(status.Head, Is.EqualTo(TrackingStatus.Tracked));
