@@ -29,6 +29,8 @@ class Config:
     max_epochs: int = 1000
     minutes: float = 25.0       # training wall-clock budget (export and loading excluded)
     epoch_fraction: float = 1.0  # windows per epoch = fraction * training frames / window
+    ema: float = 0.0            # decay per step of an exponential moving average of the weights, which are then the
+    #                             ones validated, checkpointed and exported; 0 = off (the last step's weights)
 
     def to_dict(self):
         return dataclasses.asdict(self)

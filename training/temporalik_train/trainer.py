@@ -129,6 +129,46 @@ class PositionLoss:
         return (err * mask).sum() / mask.sum().clamp_min(1.0)
 
 
+class WeightAverage:
+    """Exponential moving average of the weights (Polyak averaging). Small batches make each step's weights noisy;
+    their average generalises better and changes less from one frame's prediction to the next. The average is what
+    validation sees and what is checkpointed and exported: `swap_in()` puts it in place, `swap_out()` restores the
+    trained weights. The decay ramps up as (1 + t) / (10 + t) so the first averages are not held by the random start."""
+
+    def __init__(self, module, decay):
+        self.module, self.decay, self.steps = module, float(decay), 0
+        self.average = [p.detach().clone() for p in module.parameters()]
+
+    def update(self):
+        self.steps += 1
+        d = min(self.decay, (1.0 + self.steps) / (10.0 + self.steps))
+        with torch.no_grad():
+            for a, p in zip(self.average, self.module.parameters()):
+                a.mul_(d).add_(p.detach(), alpha=1.0 - d)
+
+    def swap_in(self):
+        """Puts the average in the module's parameters and keeps the trained weights for `swap_out`."""
+        params = list(self.module.parameters())
+        self._trained = [p.detach().clone() for p in params]
+        with torch.no_grad():
+            for p, a in zip(params, self.average):
+                p.copy_(a)
+
+    def swap_out(self):
+        with torch.no_grad():
+            for p, t in zip(self.module.parameters(), self._trained):
+                p.copy_(t)
+        self._trained = None
+
+    def state_dict(self):
+        return {"decay": self.decay, "steps": self.steps, "average": [a.clone() for a in self.average]}
+
+    def load_state_dict(self, state):
+        self.steps = int(state["steps"])
+        for a, saved in zip(self.average, state["average"]):
+            a.copy_(saved)
+
+
 @torch.no_grad()
 def validate_windows(net, dataset, cfg, positions=None):
     """Loss on fixed windows (stride = loss window), as training computes it but without augmentation."""
@@ -276,12 +316,16 @@ def train(args):
     windows_per_epoch = cfg.epoch_fraction * train_ds.frames / cfg.window
     steps = max(1, min(len(loader), int(windows_per_epoch // (cfg.batch * ddp.world))))
     noise_gen = torch.Generator().manual_seed(args.seed + 7 + ddp.rank)
+    average = WeightAverage(net.core, cfg.ema) if cfg.ema > 0 else None
 
     history, best, best_epoch, start_epoch, elapsed_before = [], math.inf, 0, 1, 0.0
     ckpt_last, ckpt_best = os.path.join(args.out, "checkpoint-last.pt"), os.path.join(args.out, "checkpoint-best.pt")
     if args.resume and os.path.isfile(ckpt_last):
         state = torch.load(ckpt_last)
-        net.load_state_dict(state["model"])
+        # With weight averaging "model" holds the average; the weights being trained are kept beside it.
+        net.load_state_dict(state.get("trained", state["model"]))
+        if average is not None and state.get("average"):
+            average.load_state_dict(state["average"])
         opt.load_state_dict(state["optimizer"])
         if sched is not None and state.get("scheduler"):
             sched.load_state_dict(state["scheduler"])
@@ -337,6 +381,8 @@ def train(args):
             if cfg.grad_clip > 0:
                 torch.nn.utils.clip_grad_norm_(net.core.parameters(), cfg.grad_clip)
             opt.step()
+            if average is not None:
+                average.update()
             loss_sum += float(loss)
             n += 1
         train_loss = ddp.mean(loss_sum / n)
@@ -344,6 +390,10 @@ def train(args):
         row = {"epoch": epoch, "train": train_loss, "lr": opt.param_groups[0]["lr"]}
         criterion = math.nan
         t_val = time.time()
+        # Validated, checkpointed and (from the best checkpoint) exported: the averaged weights when averaging.
+        trained = {k: v.clone() for k, v in net.state_dict().items()} if average is not None else None
+        if average is not None:
+            average.swap_in()
         if ddp.main:
             seq_losses = []
             for name, v in zip(val_names, val_sets):
@@ -376,6 +426,8 @@ def train(args):
                      "scheduler": sched.state_dict() if sched is not None else None,
                      "epoch": epoch, "best": best, "best_epoch": best_epoch, "history": history,
                      "seconds": elapsed, "config": cfg.to_dict(), "hyper": net.hyperparameters(), "layout": layout}
+            if average is not None:
+                state.update(trained=trained, average=average.state_dict())
             torch.save(state, ckpt_last)
             if improved:
                 torch.save(state, ckpt_best)
@@ -383,6 +435,8 @@ def train(args):
                 stop, stop_reason = 1.0, f"no better validation loss for {cfg.patience} epochs"
             elif elapsed + last_epoch_seconds > budget:
                 stop, stop_reason = 1.0, f"time budget of {cfg.minutes:g} min"
+        if average is not None:
+            average.swap_out()
         stop, criterion, elapsed = ddp.broadcast([stop, criterion, elapsed])
         if sched is not None:
             sched.step(criterion)

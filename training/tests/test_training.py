@@ -27,7 +27,7 @@ from temporalik_train import configs  # noqa: E402
 from temporalik_train.dataset import DataSet, DataSetError, WorldXZ, merged, normalisation  # noqa: E402
 from temporalik_train.export import attribution, export_model, verify  # noqa: E402
 from temporalik_train.model import TemporalIKNet  # noqa: E402
-from temporalik_train.trainer import PositionLoss, WindowBatcher, cosine_lr  # noqa: E402
+from temporalik_train.trainer import PositionLoss, WeightAverage, WindowBatcher, cosine_lr  # noqa: E402
 
 
 def read_json(path):
@@ -264,6 +264,38 @@ class Schedule(unittest.TestCase):
         self.assertAlmostEqual(cosine_lr(1e-3, 1e-5, 1.7), 1e-5)
 
 
+class Averaging(unittest.TestCase):
+    def test_the_average_follows_the_weights_with_a_decay_that_ramps_up(self):
+        layer = torch.nn.Linear(2, 1)
+        average = WeightAverage(layer, decay=0.5)
+        start = layer.weight.detach().clone()
+        with torch.no_grad():
+            layer.weight.add_(1.0)
+        average.update()   # first step: decay min(0.5, 2/11) = 2/11
+        torch.testing.assert_close(average.average[0], start * 2 / 11 + layer.weight.detach() * 9 / 11)
+        before = average.average[0].clone()
+        with torch.no_grad():
+            layer.weight.add_(1.0)
+        for t in range(2, 14):
+            average.update()   # 3/12, 4/13, ... then capped at 0.5 from the eighth step on
+            d = min(0.5, (1 + t) / (10 + t))
+            before = d * before + (1 - d) * layer.weight.detach()
+        torch.testing.assert_close(average.average[0], before)
+
+    def test_swapping_in_shows_the_average_and_swapping_out_restores_the_trained_weights(self):
+        layer = torch.nn.Linear(3, 2)
+        average = WeightAverage(layer, decay=0.9)
+        with torch.no_grad():
+            layer.weight.mul_(-2.0)
+        trained = layer.weight.detach().clone()
+        average.update()
+        average.swap_in()
+        torch.testing.assert_close(layer.weight.detach(), average.average[0])
+        self.assertFalse(torch.equal(layer.weight.detach(), trained))
+        average.swap_out()
+        torch.testing.assert_close(layer.weight.detach(), trained)
+
+
 class Export(Fixture):
     def test_the_graph_and_metadata_follow_the_model_format(self):
         ds = DataSet(self.paper_dir)
@@ -321,6 +353,24 @@ class EndToEnd(Fixture):
         self.assertEqual(summary["epochs"], configs.SMOKE.max_epochs)
         self.assertIn("paper", summary["losses"]["val"])
         self.assertIn("epoch   1", r.stdout)
+
+    def test_with_weight_averaging_the_best_checkpoint_holds_the_average_and_a_resume_continues_it(self):
+        out = os.path.join(self.tmp.name, "ema")
+        command = [sys.executable, "-s", os.path.join(TRAINING, "train.py"), "--smoke", "--set", "ema=0.9",
+                   "--train", self.paper_dir, "--val", self.paper_dir, "--out", out]
+        r = subprocess.run(command, capture_output=True, text=True, timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        last = torch.load(os.path.join(out, "checkpoint-last.pt"))
+        self.assertEqual(last["config"]["ema"], 0.9)
+        averaged = dict(zip([k for k in last["model"] if k.startswith("core.")], last["average"]["average"]))
+        for name, weights in averaged.items():
+            torch.testing.assert_close(last["model"][name], weights)
+        self.assertTrue(any(not torch.equal(last["trained"][k], v) for k, v in averaged.items()))
+        r = subprocess.run(command + ["--resume", "--epochs", "3"], capture_output=True, text=True, timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("resumed from", r.stdout)
+        self.assertEqual(torch.load(os.path.join(out, "checkpoint-last.pt"))["average"]["steps"],
+                         3 * last["average"]["steps"] // 2)
 
     def test_an_untrained_model_is_exported_from_a_layout_alone(self):
         out = os.path.join(self.tmp.name, "untrained", "model.onnx")
