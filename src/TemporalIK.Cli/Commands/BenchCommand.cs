@@ -7,7 +7,6 @@ using System.Linq;
 using System.Numerics;
 using System.Text.Json;
 using Microsoft.ML.OnnxRuntime;
-using ModelMetadata = TemporalIK.Inference.ModelMetadata;
 using Microsoft.ML.OnnxRuntime.Tensors;
 using Spectre.Console;
 using TemporalIK.Core.Features;
@@ -370,7 +369,7 @@ namespace TemporalIK.Cli.Commands
         }
 
         // The feature set alone, for the breakdown: encoding a tick, and decoding an output vector (with FK).
-        static (double encode, double decode) MeasureFeatures(ModelMetadata metadata, TemporalIK.Core.Kinematics.Skeleton skeleton, int steps)
+        static (double encode, double decode) MeasureFeatures(ModelDescription metadata, TemporalIK.Core.Kinematics.Skeleton skeleton, int steps)
         {
             var features = metadata.CreateFeatureSet();
             features.BodySize = metadata.ReferenceBodySize;

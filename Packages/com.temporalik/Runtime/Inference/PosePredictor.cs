@@ -58,7 +58,7 @@ namespace TemporalIK.Inference
             m_Lstm = new LstmSession(model, modelName);
             try
             {
-                Metadata = ModelMetadata.Read(m_Lstm.Session, modelName);
+                Metadata = ModelDescription.Read(m_Lstm.Session, modelName);
                 m_Features = Metadata.CreateFeatureSet();
                 m_Guard = new TrackerInputGuard(Metadata.ReferenceBodySize);
                 m_Skeleton = ReferenceSkeleton.Scale(Metadata.ReferenceSkeleton, Metadata.ReferenceBodySize);
@@ -75,7 +75,7 @@ namespace TemporalIK.Inference
         }
 
         /// <summary>The model's checked metadata.</summary>
-        public ModelMetadata Metadata { get; }
+        public ModelDescription Metadata { get; }
 
         /// <summary>Ticks per second the model must be stepped at.</summary>
         public double FrameRate => Metadata.FrameRate;

@@ -141,7 +141,7 @@ namespace TemporalIK.Tests.Reliability.Fuzzing
         internal static GraphSignature MetadataGraph => new GraphSignature(35, 129, 2, 8, -1, false);
 
         /// <summary>
-        /// Metadata JSON text through the checks <see cref="ModelMetadata.Read"/> makes, without an ONNX file: the
+        /// Metadata JSON text through the checks <see cref="ModelDescription.Read"/> makes, without an ONNX file: the
         /// text against <see cref="MetadataGraph"/>. Read wraps a <see cref="JsonFormatException"/> in a
         /// <see cref="ModelException"/>, so both are the domain's refusals here.
         /// </summary>
@@ -151,7 +151,7 @@ namespace TemporalIK.Tests.Reliability.Fuzzing
             string text = new UTF8Encoding(false, false).GetString(data);
             try
             {
-                var metadata = ModelMetadata.Parse(text, SourceName, MetadataGraph);
+                var metadata = ModelDescription.Parse(text, SourceName, MetadataGraph);
                 Require(metadata.InputSize == 35 && metadata.OutputSize == 129, "an accepted model matches the graph", null);
                 Require(metadata.FrameRate >= 1 && metadata.FrameRate <= 1000, "an accepted frame rate is in range", null);
                 Require(metadata.ReferenceSkeleton.JointCount == 21, "an accepted skeleton is canonical", null);

@@ -58,7 +58,7 @@ namespace TemporalIK.Inference.Batching
         bool m_Smoothing;
         int m_HoldTicks, m_FadeTicks;
 
-        internal AvatarSlot(BatchPosePredictor owner, int id, ModelMetadata metadata, Skeleton referenceSkeleton, float referenceBodySize)
+        internal AvatarSlot(BatchPosePredictor owner, int id, ModelDescription metadata, Skeleton referenceSkeleton, float referenceBodySize)
         {
             m_Owner = owner;
             Id = id;

@@ -91,7 +91,7 @@ namespace TemporalIK.Inference.Batching
             {
                 for (int i = 0; i < tierCount; i++)
                     m_Tiers[i] = new LstmSession(m_Session, false, ModelName, Math.Min(1 << i, capacity));
-                Metadata = ModelMetadata.Read(m_Session, ModelName);
+                Metadata = ModelDescription.Read(m_Session, ModelName);
             }
             catch
             {
@@ -121,7 +121,7 @@ namespace TemporalIK.Inference.Batching
         public string ModelName { get; }
 
         /// <summary>The model's checked metadata.</summary>
-        public ModelMetadata Metadata { get; }
+        public ModelDescription Metadata { get; }
 
         /// <summary>Ticks per second the model must be stepped at.</summary>
         public double FrameRate => Metadata.FrameRate;

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes the small ONNX models the Inference tests load: one that follows the model contract
 (Documentation~/model-format.md) and several that break it in one way each, so that every refusal of
-ModelMetadata is tested against a real file. Run once, from anywhere, and commit the .onnx files:
+ModelDescription is tested against a real file. Run once, from anywhere, and commit the .onnx files:
 
     /usr/bin/python3 -s Packages/com.temporalik/Tests/Runtime/Fixtures/make_fixtures.py [--layouts DIR]
 

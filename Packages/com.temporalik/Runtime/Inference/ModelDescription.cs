@@ -12,9 +12,10 @@ namespace TemporalIK.Inference
     /// What a model says about itself in its <c>temporalik</c> metadata entry (Documentation~/model-format.md),
     /// checked against its graph: format and version, frame rate, feature layout, reference skeleton, LSTM size.
     /// <see cref="Read"/> refuses a model the runtime cannot honour with a <see cref="ModelException"/> that names
-    /// the model and the problem.
+    /// the model and the problem. (Named so that it does not clash with ONNX Runtime's own <c>ModelMetadata</c> in
+    /// code that imports both namespaces.)
     /// </summary>
-    public sealed class ModelMetadata
+    public sealed class ModelDescription
     {
         /// <summary>The metadata_props key of the JSON entry.</summary>
         public const string Key = "temporalik";
@@ -25,7 +26,7 @@ namespace TemporalIK.Inference
         /// <summary>The <c>formatVersion</c> this runtime reads.</summary>
         public const int SupportedFormatVersion = 1;
 
-        ModelMetadata(string modelName, JsonValue json, int formatVersion, double frameRate, JsonValue features, string featureName,
+        ModelDescription(string modelName, JsonValue json, int formatVersion, double frameRate, JsonValue features, string featureName,
             int inputSize, int outputSize, Skeleton skeleton, float bodySize, int layers, int hidden)
         {
             ModelName = modelName;
@@ -88,7 +89,7 @@ namespace TemporalIK.Inference
         /// <param name="session">The model's session.</param>
         /// <param name="modelName">The model's file name, for messages.</param>
         /// <exception cref="ModelException">The model breaks the contract; the message says how.</exception>
-        public static ModelMetadata Read(InferenceSession session, string modelName)
+        public static ModelDescription Read(InferenceSession session, string modelName)
         {
             if (session == null) throw new ArgumentNullException(nameof(session));
             modelName ??= "(model)";
@@ -121,7 +122,7 @@ namespace TemporalIK.Inference
         /// <summary>The checks of <see cref="Read"/> on the metadata text alone, against a given graph signature (the fuzz
         /// target's way in without an ONNX file); a malformed document raises <see cref="JsonFormatException"/>, which
         /// <see cref="Read"/> wraps in a <see cref="ModelException"/>.</summary>
-        internal static ModelMetadata Parse(string text, string modelName, in GraphSignature graph)
+        internal static ModelDescription Parse(string text, string modelName, in GraphSignature graph)
         {
             var json = JsonValue.Parse(text, $"{modelName} metadata '{Key}'");
             if (json.Kind != JsonKind.Object) throw json.Error("expected a JSON object");
@@ -177,7 +178,7 @@ namespace TemporalIK.Inference
             if (!BodySize.IsPlausible(bodySize))
                 throw skeletonJson["bodySize"].Error($"expected a reference body size (standing head height) between 0.5 and 3 metres, found {bodySize}");
 
-            return new ModelMetadata(modelName, json, version, frameRate, features, set.Name, set.InputSize, set.OutputSize,
+            return new ModelDescription(modelName, json, version, frameRate, features, set.Name, set.InputSize, set.OutputSize,
                 skeleton, bodySize, layers, hidden);
         }
     }

@@ -9,13 +9,13 @@ using TemporalIK.Tests.Fixtures;
 
 namespace TemporalIK.Tests.Inference
 {
-    public class ModelMetadataTests
+    public class ModelDescriptionTests
     {
-        static ModelMetadata Read(string fixture)
+        static ModelDescription Read(string fixture)
         {
             using var options = LstmSession.CreateSessionOptions();
             using var session = new InferenceSession(ModelFixtures.Bytes(fixture), options);
-            return ModelMetadata.Read(session, fixture);
+            return ModelDescription.Read(session, fixture);
         }
 
         static void AssertRefused(string fixture, params string[] phrases)
