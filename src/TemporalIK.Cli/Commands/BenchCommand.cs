@@ -24,7 +24,7 @@ namespace TemporalIK.Cli.Commands
     public static partial class BenchCommand
     {
         const string ModelsFolder = "Packages/com.temporalik/Runtime/Models";
-        const string FixtureModel = "Packages/com.temporalik/Tests/Runtime/Fixtures/head-aligned-2x8.onnx";
+        const string FixtureModel = "Packages/com.temporalik/Tests/Runtime/Fixtures/Models~/head-aligned-2x8.onnx";
 
         public static Command Create()
         {

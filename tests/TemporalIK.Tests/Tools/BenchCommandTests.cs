@@ -1,5 +1,6 @@
 using NUnit.Framework;
 using TemporalIK.Cli.Commands;
+using TemporalIK.Tests.Fixtures;
 
 namespace TemporalIK.Tests.Tools
 {
@@ -9,7 +10,7 @@ namespace TemporalIK.Tests.Tools
         [Test]
         public void MeasuresEveryFigureAndTheBoundPathsAllocateNothing()
         {
-            var model = TestData.PackageFile("Tests/Runtime/Fixtures/head-aligned-2x8.onnx");
+            var model = ModelFixtures.PathOf(ModelFixtures.HeadAligned);
             var r = BenchCommand.Run(model, steps: 1000, offlineTicks: 200, progress: false);
             Assert.That(r.StepP50Us, Is.GreaterThan(0));
             Assert.That(r.StepBytesPerStep, Is.EqualTo(0));

@@ -6,6 +6,7 @@ using TemporalIK.Cli;
 using TemporalIK.Cli.Commands;
 using TemporalIK.Core.Bvh;
 using TemporalIK.Core.Tracking;
+using TemporalIK.Tests.Fixtures;
 using TemporalIK.Tests.Inference;
 
 namespace TemporalIK.Tests.Tools
@@ -15,7 +16,7 @@ namespace TemporalIK.Tests.Tools
     {
         string m_Dir;
 
-        static string Model => TestData.PackageFile("Tests/Runtime/Fixtures/head-aligned-2x8.onnx");
+        static string Model => ModelFixtures.PathOf(ModelFixtures.HeadAligned);
 
         [SetUp]
         public void SetUp()

@@ -6,6 +6,7 @@ using NUnit.Framework;
 using TemporalIK.Cli;
 using TemporalIK.Cli.Evaluation;
 using TemporalIK.Core.PostProcessing;
+using TemporalIK.Tests.Fixtures;
 
 namespace TemporalIK.Tests.Tools
 {
@@ -15,7 +16,7 @@ namespace TemporalIK.Tests.Tools
     /// </summary>
     public class EvalPostProcessingTests
     {
-        static string Model => TestData.PackageFile("Tests/Runtime/Fixtures/head-aligned-2x8.onnx");
+        static string Model => ModelFixtures.PathOf(ModelFixtures.HeadAligned);
 
         static int Run(params string[] args) => Program.BuildRoot().Parse(args).Invoke();
 

@@ -7,6 +7,7 @@ using TemporalIK.Cli;
 using TemporalIK.Core.Bvh;
 using TemporalIK.Core.Retargeting;
 using TemporalIK.Core.Tracking;
+using TemporalIK.Tests.Fixtures;
 
 namespace TemporalIK.Tests.Tools
 {
@@ -19,7 +20,7 @@ namespace TemporalIK.Tests.Tools
         string m_Dir;
         string m_Clip;
 
-        static string Model => TestData.PackageFile("Tests/Runtime/Fixtures/head-aligned-2x8.onnx");
+        static string Model => ModelFixtures.PathOf(ModelFixtures.HeadAligned);
 
         [SetUp]
         public void SetUp()

@@ -2,6 +2,7 @@ using System;
 using System.IO;
 using NUnit.Framework;
 using TemporalIK.Cli;
+using TemporalIK.Tests.Fixtures;
 
 namespace TemporalIK.Tests.Tools
 {
@@ -13,7 +14,7 @@ namespace TemporalIK.Tests.Tools
     {
         string m_Dir;
 
-        static string Model => TestData.PackageFile("Tests/Runtime/Fixtures/head-aligned-2x8.onnx");
+        static string Model => ModelFixtures.PathOf(ModelFixtures.HeadAligned);
 
         [SetUp]
         public void SetUp()

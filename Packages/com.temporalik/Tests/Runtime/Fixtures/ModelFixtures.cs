@@ -4,7 +4,10 @@ using System.Linq;
 
 namespace TemporalIK.Tests.Fixtures
 {
-    /// <summary>The small ONNX models of this folder, written by make_fixtures.py (random weights, fixed seeds).</summary>
+    /// <summary>
+    /// The small ONNX models in Models~, written by make_fixtures.py there (random weights, fixed seeds). The folder
+    /// ends in ~ so that Unity does not import them: the bad ones would each log an import warning in a user's project.
+    /// </summary>
     public static class ModelFixtures
     {
         /// <summary>A valid 2 x 8 LSTM with the <c>paper</c> layout (27 in, 129 out).</summary>
@@ -13,7 +16,7 @@ namespace TemporalIK.Tests.Fixtures
         /// <summary>A valid 2 x 8 LSTM with the <c>head-aligned</c> layout.</summary>
         public const string HeadAligned = "head-aligned-2x8.onnx";
 
-        public static string PathOf(string name) => TestData.PackageFile(Path.Combine("Tests", "Runtime", "Fixtures", name));
+        public static string PathOf(string name) => TestData.PackageFile(Path.Combine("Tests", "Runtime", "Fixtures", "Models~", name));
 
         public static byte[] Bytes(string name) => File.ReadAllBytes(PathOf(name));
 

@@ -27,8 +27,20 @@ namespace TemporalIK.Tests
             }
         }
 
-        /// <summary>The package folder (Packages/com.temporalik) in this checkout.</summary>
-        public static string PackageRoot => RepoRoot == null ? null : Path.Combine(RepoRoot, "Packages", "com.temporalik");
+        /// <summary>
+        /// The package folder: Packages/com.temporalik of this checkout, or inside a Unity project the package's own
+        /// folder (Unity resolves a "Packages/NAME" path for Path.GetFullPath wherever the package is installed);
+        /// null when neither is on disk.
+        /// </summary>
+        public static string PackageRoot
+        {
+            get
+            {
+                if (RepoRoot != null) return Path.Combine(RepoRoot, "Packages", "com.temporalik");
+                var installed = Path.GetFullPath(Path.Combine("Packages", "com.temporalik"));
+                return File.Exists(Path.Combine(installed, "package.json")) ? installed : null;
+            }
+        }
 
         /// <summary>The shared mocap folder, or null when it is not on this machine.</summary>
         public static string DataRoot

@@ -3,7 +3,7 @@
 (Documentation~/model-format.md) and several that break it in one way each, so that every refusal of
 ModelDescription is tested against a real file. Run once, from anywhere, and commit the .onnx files:
 
-    /usr/bin/python3 -s Packages/com.temporalik/Tests/Runtime/Fixtures/make_fixtures.py [--layouts DIR]
+    /usr/bin/python3 -s Packages/com.temporalik/Tests/Runtime/Fixtures/Models~/make_fixtures.py [--layouts DIR]
 
 The layouts come from paper.layout.json and head-aligned.layout.json beside this script: the objects the C#
 feature sets' Describe() writes (FeatureSetFactory.Create(name).Describe().ToJson(false)); refresh them when a
