@@ -42,7 +42,9 @@ BASELINE = Config(name="baseline")
 # config on `dataset build ... --yaw-copies 4 --mirror --speed 0.8:1.25` data (the position loss needs its positionMap).
 DEFAULT = Config(
     name="default",
-    hidden=128,
+    # 2 x 192 since 0.4.0 (2 x 128 until 0.3.0, now shipped as temporalik-fast.onnx): -0.5 cm on cmu-val and -0.4 cm
+    # on accad-val at batch 128, for 1.5x the cost of a model step at run time.
+    hidden=192,
     dropout=0.2,
     # Smaller batches: 4x the optimizer steps for about the same samples per second on a CPU (0.28 s per step
     # against 1.3 s at 512); the 26-minute budget is step-bound (0.3.0: -0.5 cm on cmu-val against 512).
@@ -56,6 +58,9 @@ DEFAULT = Config(
                   "LeftLeg.rotation": 2, "RightLeg.rotation": 2},
     position_loss=1.0,
     minutes=26.0,
+    # The average of the last few hundred steps' weights: as good as the best epoch at the last one, so the result
+    # depends less on which epoch the noisy cmu-val criterion picks.
+    ema=0.999,
 )
 
 # A few seconds end to end, for CI: proves the pipeline, not the model.

@@ -117,8 +117,8 @@ namespace TemporalIK.Benchmarks.Inference
             {
                 if (!File.Exists(Path.Combine(dir.FullName, "TemporalIK.slnx"))) continue;
                 var models = Path.Combine(dir.FullName, "Packages", "com.temporalik", "Runtime", "Models");
-                var shipped = Directory.Exists(models) ? Directory.GetFiles(models, "*.onnx").OrderBy(f => f, StringComparer.Ordinal).FirstOrDefault() : null;
-                return shipped ?? Path.Combine(dir.FullName, "Packages", "com.temporalik", "Tests", "Runtime", "Fixtures", "Models~", "head-aligned-2x8.onnx");
+                var shipped = Path.Combine(models, "temporalik-default.onnx");
+                return File.Exists(shipped) ? shipped : Path.Combine(dir.FullName, "Packages", "com.temporalik", "Tests", "Runtime", "Fixtures", "Models~", "head-aligned-2x8.onnx");
             }
             throw new FileNotFoundException("set TEMPORALIK_BENCH_MODEL to an .onnx model");
         }

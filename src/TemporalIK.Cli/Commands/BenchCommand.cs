@@ -469,8 +469,8 @@ namespace TemporalIK.Cli.Commands
             var models = Path.Combine(root, ModelsFolder);
             if (Directory.Exists(models))
             {
-                var shipped = Directory.GetFiles(models, "*.onnx").OrderBy(f => f, StringComparer.Ordinal).FirstOrDefault();
-                if (shipped != null) return shipped;
+                var shipped = Path.Combine(models, PackageAssets.DefaultModelFile);
+                if (File.Exists(shipped)) return shipped;
             }
             var fixture = Path.Combine(root, FixtureModel);
             if (File.Exists(fixture))

@@ -23,7 +23,7 @@ namespace TemporalIK.Unity
     [DisallowMultipleComponent]
     public sealed class CrowdDriver : MonoBehaviour
     {
-        [SerializeField, Tooltip("The pose model (.onnx imported as a Pose Model Asset).")]
+        [SerializeField, Tooltip("The pose model (.onnx imported as a Pose Model Asset). For crowds, Runtime/Models/temporalik-fast.onnx costs half the default per avatar.")]
         PoseModelAsset m_Model;
 
         [SerializeField, Tooltip("Most avatars at once; the buffers of every slot are made when the model loads.")]

@@ -25,8 +25,8 @@ namespace TemporalIK.Tests.Reliability.Soak
     {
         const int WarmUpTicks = 1000;
         const float RecoveredMetres = 0.02f; // every joint within 2 cm of the clean run's
-        // 1.2 s at 50 Hz. The 2 x 128 models trained with the position loss (0.2.0, 0.3.0) settle more slowly than
-        // 0.1.0 after a fault: worst 44 and 51 ticks here against 38, too close to a round second to hold it.
+        // 1.2 s at 50 Hz. The models trained with the position loss (0.2.0, 0.3.0, and the 2 x 192 0.4.0) settle more
+        // slowly than 0.1.0 after a fault: worst 44, 51 and 53 ticks here against 38, too close to a round second to hold it.
         const int RecoveryLimitTicks = 60;
 
         static string ModelPath(out string which)

@@ -50,14 +50,15 @@ namespace TemporalIK.Inference.Batching
         public int BufferCapacity;
 
         /// <summary>
-        /// The defaults: a 0.7 s hold and a 0.6 s fade at 50 Hz (35 + 30 ticks: measured with the shipped 2 x 128 model
-        /// (0.3.0) on cmu-val, an avatar joining from zero state is within 1 cm of a warmed-up one after 36 ticks in half
-        /// the joins and 63 in nine of ten; see Documentation~/multiplayer.md), smoothing as the single-avatar driver
-        /// (1.5 Hz, 0.5), an 80 ms network delay, 0.25 s longest gap, 64 samples.
+        /// The defaults: a 0.9 s hold and a 0.6 s fade at 50 Hz (45 + 30 ticks: measured on cmu-val with the shipped
+        /// default 2 x 192 model (0.4.0), an avatar joining from zero state is within 1 cm of a warmed-up one after 46
+        /// ticks in half the joins and 72 in nine of ten; the fast 2 x 128 model after 36 and 63; see
+        /// Documentation~/multiplayer.md), smoothing as the single-avatar driver (1.5 Hz, 0.5), an 80 ms network delay,
+        /// 0.25 s longest gap, 64 samples.
         /// </summary>
         public static AvatarSettings Default => new AvatarSettings
         {
-            WarmUpHoldTicks = 35,
+            WarmUpHoldTicks = 45,
             WarmUpFadeTicks = 30,
             Smoothing = true,
             SmoothingCutoff = 1.5f,

@@ -12,17 +12,24 @@ namespace TemporalIK.Tests.Inference
 {
     /// <summary>
     /// What the shipped model promises, checked end to end (tracker input → ONNX Runtime → pose) on the package's
-    /// sample CMU walk: the predicted body scales with the wearer, and moves and turns with them on the floor.
+    /// sample CMU walk: the predicted body scales with the wearer, and moves and turns with them on the floor. For each
+    /// of the package's models: the default (2 x 192) and the fast one for crowds (2 x 128).
     /// </summary>
+    [TestFixture("temporalik-default.onnx")]
+    [TestFixture("temporalik-fast.onnx")]
     public class ShippedModelTests
     {
-        static string ModelPath => TestData.PackageFile("Runtime/Models/temporalik-default.onnx");
+        readonly string m_File;
+
+        public ShippedModelTests(string file) => m_File = file;
+
+        string ModelPath => TestData.PackageFile("Runtime/Models/" + m_File);
 
         static SkeletalMotion Walk() =>
             MotionResampler.Resample(CanonicalMotionLoader.Load(TestData.PackageFile("Samples~/Mocap Playback/walk.bvh")), 50);
 
         /// <summary>Global joint positions of every tick predicted from the motion's synthesised trackers.</summary>
-        static Vector3[][] Predict(SkeletalMotion motion)
+        Vector3[][] Predict(SkeletalMotion motion)
         {
             using var predictor = PosePredictor.Load(ModelPath);
             predictor.BodySize = BodySize.FromRestPose(motion.Skeleton);
@@ -102,7 +109,8 @@ namespace TemporalIK.Tests.Inference
             Assert.That(m.FrameRate, Is.EqualTo(50));
             Assert.That(m.ReferenceSkeleton.JointCount, Is.EqualTo(CanonicalSkeleton.JointCount));
             Assert.That(m.License, Does.Contain("CMU").Or.Contain("mocap.cs.cmu.edu"));
-            Assert.That(new FileInfo(ModelPath).Length, Is.LessThan(2_000_000));
+            // The package stays small: every model travels in every user's build.
+            Assert.That(new FileInfo(ModelPath).Length, Is.LessThan(2_500_000));
         }
     }
 }
