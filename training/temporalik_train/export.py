@@ -43,7 +43,8 @@ def attribution(sources):
 
 
 def metadata(layout, net, training, sources):
-    """The `temporalik` metadata object; `metrics` stays empty for the C# evaluation to fill."""
+    """The `temporalik` metadata object; `metrics` stays empty until training/annotate.py writes the C# evaluation's
+    figures into it."""
     license_text, credits = attribution(sources)
     return {
         "format": "temporalik-model",

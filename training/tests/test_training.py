@@ -27,6 +27,7 @@ from temporalik_train import configs  # noqa: E402
 from temporalik_train.dataset import DataSet, DataSetError, WorldXZ, merged, normalisation  # noqa: E402
 from temporalik_train.export import attribution, export_model, verify  # noqa: E402
 from temporalik_train.model import TemporalIKNet  # noqa: E402
+import annotate  # noqa: E402
 from temporalik_train.trainer import PositionLoss, WeightAverage, WindowBatcher, cosine_lr  # noqa: E402
 
 
@@ -336,6 +337,53 @@ class Export(Fixture):
         text, credits = attribution({"cmu-train/01_01.bvh motionbuilder"})
         self.assertEqual([c["id"] for c in credits], ["cmu"])
         self.assertNotIn("ACCAD", text)
+
+
+class Annotation(Fixture):
+    @staticmethod
+    def figures(joints):
+        return {"frames": 100, "meanJointPositionErrorCm": joints, "lowerBodyPositionErrorCm": 2 * joints,
+                "hipPositionErrorCm": 1.0, "deviceDistanceCm": {"head": 0.5, "leftHand": 1.25, "rightHand": 1.5},
+                "meanEulerErrorDeg": 7.0, "meanGeodesicErrorDeg": 12.0, "jitter": 400.0, "jitterTruth": 300.0,
+                "pinnedFraction": {"head": 0.1}}
+
+    def eval_json(self, name, folders):
+        path = os.path.join(self.tmp.name, name)
+        write_json({"frameRate": 50, "estimators": ["model"], "folders": folders, "motions": []}, path)
+        return path
+
+    def test_the_models_figures_of_each_folder_go_into_its_metrics_and_the_graph_is_kept(self):
+        net = TemporalIKNet(5, 7, 2, 6)
+        layout = {"frameRate": 50.0, "features": {"name": "t"}, "skeleton": {}}
+        path = os.path.join(self.tmp.name, "a", "model.onnx")
+        export_model(net, layout, {}, set(), path, reference_x=np.random.rand(40, 5).astype(np.float32))
+        cmu = self.eval_json("cmu.json", {"cmu-val": {"model": self.figures(10.123456), "rest pose": self.figures(30.0)},
+                                          "all": {"model": self.figures(10.123456)}})
+        accad = self.eval_json("accad.json", {"accad-val": {"model": self.figures(5.5)}, "all": {"model": self.figures(5.5)}})
+        out = os.path.join(self.tmp.name, "a", "annotated.onnx")
+        self.assertEqual(annotate.main([path, cmu, accad, "--out", out]), 0)
+
+        before, after = onnx.load(path), onnx.load(out)
+        self.assertEqual(before.graph.SerializeToString(), after.graph.SerializeToString())
+        meta_before = json.loads(before.metadata_props[0].value)
+        meta = json.loads(after.metadata_props[0].value)
+        self.assertEqual({k: v for k, v in meta.items() if k != "metrics"},
+                         {k: v for k, v in meta_before.items() if k != "metrics"})
+        self.assertEqual(sorted(meta["metrics"]), ["accad-val", "cmu-val", "measuredWith"])
+        self.assertEqual(meta["metrics"]["cmu-val"]["meanJointPositionErrorCm"], 10.123)
+        self.assertEqual(meta["metrics"]["accad-val"]["lowerBodyPositionErrorCm"], 11.0)
+        self.assertEqual(meta["metrics"]["cmu-val"]["deviceDistanceCm"]["leftHand"], 1.25)
+        self.assertNotIn("pinnedFraction", meta["metrics"]["cmu-val"])
+
+    def test_an_eval_without_the_estimator_or_twice_the_same_folder_is_refused_by_name(self):
+        path = self.eval_json("other.json", {"cmu-val": {"rest pose": self.figures(30.0)}})
+        with self.assertRaisesRegex(annotate.AnnotateError, r"other\.json: folder 'cmu-val' has no estimator 'model'"):
+            annotate.metrics_from([path])
+        same = self.eval_json("same.json", {"cmu-val": {"model": self.figures(1.0)}})
+        with self.assertRaisesRegex(annotate.AnnotateError, "already given"):
+            annotate.metrics_from([same, same])
+        with self.assertRaisesRegex(annotate.AnnotateError, "cannot read an eval.json"):
+            annotate.metrics_from([os.path.join(self.tmp.name, "missing.json")])
 
 
 class EndToEnd(Fixture):

@@ -109,6 +109,15 @@ namespace TemporalIK.Tests.Inference
             Assert.That(m.FrameRate, Is.EqualTo(50));
             Assert.That(m.ReferenceSkeleton.JointCount, Is.EqualTo(CanonicalSkeleton.JointCount));
             Assert.That(m.License, Does.Contain("CMU").Or.Contain("mocap.cs.cmu.edu"));
+            // Its measured validation figures travel with it (written by training/annotate.py from `temporalik eval`):
+            // both folders, with sane values (MODEL_CARD.md has the exact ones).
+            foreach (var folder in new[] { "cmu-val", "accad-val" })
+            {
+                var figures = m.Json["metrics"][folder];
+                Assert.That(figures["frames"].AsInt(), Is.GreaterThan(5000), folder);
+                Assert.That(figures["meanJointPositionErrorCm"].AsDouble(), Is.InRange(1.0, 15.0), folder);
+                Assert.That(figures["lowerBodyPositionErrorCm"].AsDouble(), Is.InRange(1.0, 20.0), folder);
+            }
             // The package stays small: every model travels in every user's build.
             Assert.That(new FileInfo(ModelPath).Length, Is.LessThan(2_500_000));
         }
