@@ -12,10 +12,7 @@ them, and `PosePredictor.Metadata.Json` holds them."""
 
 import argparse
 import json
-import os
 import sys
-
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 # The figures kept per folder: what the model card's tables show.
 FIGURES = ("frames", "meanJointPositionErrorCm", "lowerBodyPositionErrorCm", "hipPositionErrorCm", "deviceDistanceCm",

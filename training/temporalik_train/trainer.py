@@ -391,7 +391,8 @@ def train(args):
         criterion = math.nan
         t_val = time.time()
         # Validated, checkpointed and (from the best checkpoint) exported: the averaged weights when averaging.
-        trained = {k: v.clone() for k, v in net.state_dict().items()} if average is not None else None
+        # Only rank 0 checkpoints, so only it keeps a copy of the trained weights for the checkpoint.
+        trained = {k: v.clone() for k, v in net.state_dict().items()} if average is not None and ddp.main else None
         if average is not None:
             average.swap_in()
         if ddp.main:

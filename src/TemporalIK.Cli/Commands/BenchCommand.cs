@@ -23,12 +23,9 @@ namespace TemporalIK.Cli.Commands
     /// </summary>
     public static partial class BenchCommand
     {
-        const string ModelsFolder = "Packages/com.temporalik/Runtime/Models";
-        const string FixtureModel = "Packages/com.temporalik/Tests/Runtime/Fixtures/Models~/head-aligned-2x8.onnx";
-
         public static Command Create()
         {
-            var model = new Option<string>("--model") { Description = "ONNX model to measure (default: the shipped model in " + ModelsFolder + ")" };
+            var model = new Option<string>("--model") { Description = "ONNX model to measure (default: the package's " + PackageAssets.DefaultModelFile + ")" };
             var steps = new Option<int>("--steps") { Description = "Steps per measured loop", DefaultValueFactory = _ => 100_000 };
             var offline = new Option<int>("--offline-ticks") { Description = "Ticks of the offline recording (one hour at 50 Hz: 180,000)", DefaultValueFactory = _ => 180_000 };
             var json = new Option<bool>("--json") { Description = "Print the figures as JSON" };
@@ -45,12 +42,19 @@ namespace TemporalIK.Cli.Commands
             cmd.Options.Add(warmUpData);
             cmd.SetAction(parse =>
             {
-                string path = parse.GetValue(model) ?? DefaultModel();
-                if (path == null || !File.Exists(path))
+                string path;
+                try
                 {
-                    Console.Error.WriteLine(path == null
-                        ? $"no model given and none found in {ModelsFolder}; pass --model PATH"
-                        : $"model '{path}' does not exist");
+                    path = parse.GetValue(model) ?? PackageAssets.DefaultModel;
+                }
+                catch (FileNotFoundException e)
+                {
+                    Console.Error.WriteLine($"{e.Message}; pass --model PATH");
+                    return 2;
+                }
+                if (!File.Exists(path))
+                {
+                    Console.Error.WriteLine($"model '{path}' does not exist");
                     return 2;
                 }
                 if (parse.GetValue(avatars) is string counts)
@@ -460,25 +464,6 @@ namespace TemporalIK.Cli.Commands
             table.AddRow($"offline model only, {r.OfflineTicks:N0} ticks (LstmSession.RunSequence)", $"{r.OfflineFramesPerSecond:N0} frames/s ({r.OfflineSeconds:F2} s); {r.OfflineFramesPerCpuSecond:N0} per CPU second", "≥ 100,000 frames/s");
             table.AddRow($"offline recording, {r.OfflineTicks:N0} ticks (PredictRecording: all stages)", $"{r.RecordingFramesPerSecond:N0} frames/s ({r.RecordingSeconds:F2} s); {r.RecordingFramesPerCpuSecond:N0} per CPU second", "≥ 100,000 frames/s");
             AnsiConsole.Write(table);
-        }
-
-        static string DefaultModel()
-        {
-            var root = RepoRoot();
-            if (root == null) return null;
-            var models = Path.Combine(root, ModelsFolder);
-            if (Directory.Exists(models))
-            {
-                var shipped = Path.Combine(models, PackageAssets.DefaultModelFile);
-                if (File.Exists(shipped)) return shipped;
-            }
-            var fixture = Path.Combine(root, FixtureModel);
-            if (File.Exists(fixture))
-            {
-                Console.Error.WriteLine($"no shipped model in {ModelsFolder} yet; measuring the test fixture {FixtureModel} (2 x 8, smaller than a real model)");
-                return fixture;
-            }
-            return null;
         }
 
         static string RepoRoot()
