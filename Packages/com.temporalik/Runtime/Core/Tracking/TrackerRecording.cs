@@ -12,7 +12,9 @@ namespace TemporalIK.Core.Tracking
     /// a header <c>time,head_px,head_py,head_pz,head_qx,head_qy,head_qz,head_qw,left_px,...,right_qw</c>
     /// optionally followed by <c>head_tracked,left_tracked,right_tracked</c> (0 or 1), then one row per sample:
     /// time in seconds, then position (metres) and rotation quaternion (x, y, z, w) of head, left and right.
-    /// Samples need not be evenly spaced; consumers resample.
+    /// Samples need not be evenly spaced; consumers resample. An optional header block above the columns
+    /// (<see cref="TrackerRecordingHeader"/>: lines starting with <c>#</c>) carries the take label, the rates, the
+    /// device names and the calibration; files without one read as before.
     /// </summary>
     /// <remarks>
     /// Reading rules: fields are invariant-culture numbers; blank lines are skipped. <c>NaN</c> (also
@@ -60,6 +62,9 @@ namespace TemporalIK.Core.Tracking
         /// <summary>Time from the first to the last sample.</summary>
         public double Duration => Frames.Count < 2 ? 0 : Frames[Frames.Count - 1].Time - Frames[0].Time;
 
+        /// <summary>The header block of the file (take, rates, devices, calibration), or null when it has none.</summary>
+        public TrackerRecordingHeader Header { get; set; }
+
         /// <summary>How many rows the reader dropped because the next row had the same time (see remarks).</summary>
         public int DuplicateTimesReplaced { get; private set; }
 
@@ -86,13 +91,21 @@ namespace TemporalIK.Core.Tracking
             bool hasFlags = false;
             bool headerSeen = false;
             var fields = new List<Field>(25);
+            List<KeyValuePair<int, string>> block = null;
             while ((line = reader.ReadLine()) != null)
             {
                 lineNumber++;
                 if (line.Trim().Length == 0) continue;
+                if (!headerSeen && line[0] == '#')
+                {
+                    (block ??= new List<KeyValuePair<int, string>>()).Add(new KeyValuePair<int, string>(lineNumber,
+                        line));
+                    continue;
+                }
                 Split(line, fields);
                 if (!headerSeen)
                 {
+                    if (block != null) recording.Header = TrackerRecordingHeader.ParseBlock(block, source);
                     hasFlags = ReadHeader(line, fields, source, lineNumber);
                     headerSeen = true;
                     continue;
@@ -160,8 +173,8 @@ namespace TemporalIK.Core.Tracking
             }
             if (!headerSeen)
                 throw new TrackerRecordingException(
-                    $"expected the header line '{string.Join(",", HeaderColumns(false))}', found an empty file", source,
-                    Math.Max(1, lineNumber));
+                    $"expected the header line '{string.Join(",", HeaderColumns(false))}', found " +
+                    (block != null ? "only the '#' header block" : "an empty file"), source, Math.Max(1, lineNumber));
             return recording;
         }
 
@@ -174,9 +187,13 @@ namespace TemporalIK.Core.Tracking
             Write(writer, trackedFlags);
         }
 
-        /// <summary>Writes CSV text: shortest round-trip numbers, '\n' line ends.</summary>
+        /// <summary>
+        /// Writes CSV text: the <see cref="Header"/> block when there is one, then the columns; shortest round-trip
+        /// numbers, '\n' line ends. The one writer of recordings: the Unity recorder and the CLI both end here.
+        /// </summary>
         public void Write(TextWriter writer, bool trackedFlags = true)
         {
+            Header?.Write(writer);
             writer.Write(string.Join(",", HeaderColumns(trackedFlags)));
             writer.Write('\n');
             var sb = new StringBuilder(256);

@@ -36,6 +36,13 @@ namespace TemporalIK.Core.Tracking
         /// <summary>Samples room is reserved for (0 until the first <see cref="Begin"/>).</summary>
         public int Capacity => m_Frames?.Capacity ?? 0;
 
+        /// <summary>
+        /// The header the recording gets (take, rates, devices, calibration), or null for a file without one. Set it
+        /// before <see cref="End"/>; <see cref="End"/> gives the recording a copy, with
+        /// <see cref="TrackerRecordingHeader.DisplayRate"/> measured from the samples when it is 0.
+        /// </summary>
+        public TrackerRecordingHeader Header { get; set; }
+
         /// <summary>Samples dropped because their time did not increase.</summary>
         public int DroppedSamples { get; private set; }
 
@@ -113,7 +120,29 @@ namespace TemporalIK.Core.Tracking
         {
             if (!IsRecording) return null;
             IsRecording = false;
-            return m_Frames.Count > 0 ? new TrackerRecording(m_Frames) : null;
+            if (m_Frames.Count == 0) return null;
+            var recording = new TrackerRecording(m_Frames);
+            if (Header != null)
+            {
+                recording.Header = Header.Clone();
+                if (!(Header.DisplayRate > 0)) recording.Header.DisplayRate = MeasuredRate(m_Frames);
+            }
+            return recording;
+        }
+
+        /// <summary>
+        /// The rate samples came at: one over the median interval between samples (so a pause or a loss does not
+        /// lower it), rounded to 0.01 Hz; 0 for fewer than two samples.
+        /// </summary>
+        public static double MeasuredRate(IReadOnlyList<TrackerFrame> frames)
+        {
+            if (frames.Count < 2) return 0;
+            var intervals = new double[frames.Count - 1];
+            for (int i = 1; i < frames.Count; i++) intervals[i - 1] = frames[i].Time - frames[i - 1].Time;
+            Array.Sort(intervals);
+            double median = intervals.Length % 2 == 1 ? intervals[intervals.Length / 2]
+                : 0.5 * (intervals[intervals.Length / 2 - 1] + intervals[intervals.Length / 2]);
+            return median > 0 ? Math.Round(1 / median, 2) : 0;
         }
     }
 }
