@@ -1,0 +1,774 @@
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.Linq;
+using TemporalIK.Core.Tracking;
+
+namespace TemporalIK.Tools.Alignment
+{
+    /// <summary>
+    /// Aligns a tracker recording in time with a mocap take worn at the same time, as the report did: the vertical
+    /// track of each device and of its joint (Head, LeftHand, RightHand by forward kinematics), resampled to a common
+    /// rate, compared by normalised cross-correlation over a window of lags; the same per chunk of the recording; then
+    /// a clock model fitted robustly to the chunks' lags: one rate (drift, in ppm) and one offset per stretch between
+    /// steps (a stretch the recording dropped without its times showing it), each step located between its chunks.
+    /// </summary>
+    /// <remarks>
+    /// <para>The devices' heights are compared with their joints' heights directly, or, when the recording's header
+    /// carries a calibration, with its device offsets taken off first. Heights need no common horizontal frame, so the
+    /// mocap and the tracking system may be placed and turned differently on the floor; both must have +Y up.</para>
+    /// <para>Each correlation is the mean of the devices' Pearson correlations at that lag, over the samples both
+    /// tracks have (lost tracking and long gaps leave holes, not zeros); a device whose height hardly changes within
+    /// the window is left out there. The whole window of lags is searched at <see cref="AlignmentOptions.CoarseRate"/>,
+    /// the best lag refined at <see cref="AlignmentOptions.Rate"/>, and the peak placed between samples by the
+    /// parabola through it and its neighbours.</para>
+    /// </remarks>
+    public sealed class RecordingAligner
+    {
+        const double k_LocateRate = 200;
+
+        readonly AlignmentOptions m_Options;
+
+        /// <summary>An aligner with <paramref name="options"/> (null: the defaults); throws on a bad option.</summary>
+        public RecordingAligner(AlignmentOptions options = null)
+        {
+            m_Options = options ?? new AlignmentOptions();
+            m_Options.Validate();
+        }
+
+        /// <summary>The options.</summary>
+        public AlignmentOptions Options => m_Options;
+
+        sealed class Grids
+        {
+            public UniformTrack[] Recording;
+            public UniformTrack[] Take;
+
+            // Per device, the second row of its rotation matrix: how a lever arm in the device's frame moves it up.
+            public UniformTrack[][] Lever;
+        }
+
+        /// <summary>
+        /// Aligns <paramref name="recording"/> (named <paramref name="recordingName"/> in messages) with
+        /// <paramref name="take"/>. Throws an <see cref="InvalidDataException"/> naming the files when the recording is
+        /// too short, the tracks do not move, they do not overlap within the window of lags, or nothing correlates.
+        /// </summary>
+        public AlignmentResult Align(TrackerRecording recording, MocapTake take, string recordingName = null)
+        {
+            if (recording == null) throw new ArgumentNullException(nameof(recording));
+            if (take == null) throw new ArgumentNullException(nameof(take));
+            var name = recordingName ?? "tracker recording";
+            var o = m_Options;
+            var frames = recording.Frames;
+            if (frames.Count < 2 || recording.Duration < 1)
+                throw new InvalidDataException(
+                    $"{name}: {frames.Count} sample(s) over {recording.Duration:0.###} s; alignment needs at least 1 s " +
+                    "of samples");
+            double t0 = frames[0].Time, t1 = frames[frames.Count - 1].Time;
+            double s0 = take.TimeOf(0), s1 = take.TimeOf(take.FrameCount - 1);
+            if (s1 - s0 < 1)
+                throw new InvalidDataException(
+                    $"{take.Path}: {take.FrameCount} frames ({s1 - s0:0.###} s); alignment needs at least 1 s of take");
+
+            var calibration = recording.Header?.Calibration;
+            var warnings = new List<string>();
+            var fine = Build(recording, take, calibration, o.Rate);
+            var coarse = Build(recording, take, calibration, o.CoarseRate);
+
+            double centre = s0 + o.ExpectedStart - t0;
+            double lo = centre - o.MaxLag, hi = centre + o.MaxLag;
+            double shorter = Math.Min(t1 - t0, s1 - s0);
+            var global = Search(fine, coarse, t0, t1 + 1e-9, lo, hi, 0.5 * shorter);
+            if (!global.Found)
+            {
+                if (global.Problem == "flat")
+                    throw new InvalidDataException(
+                        $"{name}: the devices' heights hardly change (standard deviation under " +
+                        $"{o.FlatThreshold * 1000:0.#} mm): there is nothing to correlate with {take.Path}; record " +
+                        "vertical motion (crouch, raise and lower the hands) for alignment");
+                throw new InvalidDataException(
+                    $"{name} (samples {t0:0.###}-{t1:0.###} s) and {take.Path} (frames at {s0:0.###}-{s1:0.###} s) " +
+                    $"overlap by less than half the shorter at every lag from {lo:0.###} to {hi:0.###} s; record both " +
+                    "at once, or say where the recording starts on the take with --expected-start (and --max-lag)");
+            }
+
+            var chunks = MakeChunks(t0, t1);
+            foreach (var chunk in chunks)
+                chunk.Peak = Search(fine, coarse, chunk.Start, chunk.End, lo, hi, 0.5 * (chunk.End - chunk.Start));
+
+            var model = Fit(chunks, global, name, take.Path, t0, t1, warnings, out var groups);
+            var drops = new List<DroppedStretch>();
+            var segments = new List<ClockSegment>();
+            double rate = model.Rate;
+            for (int g = 0; g < groups.Count; g++)
+            {
+                segments.Add(new ClockSegment
+                {
+                    Start = g == 0 ? t0 : segments[g - 1].End,
+                    End = t1,
+                    Offset = model.Offsets[g],
+                });
+                if (g + 1 < groups.Count)
+                {
+                    var before = groups[g][groups[g].Count - 1];
+                    var after = groups[g + 1][0];
+                    double at = Locate(fine, before, after, model.Offsets[g], model.Offsets[g + 1], rate);
+                    segments[g].End = at;
+                    drops.Add(new DroppedStretch
+                    {
+                        RecordingTime = at,
+                        TakeTime = model.Offsets[g] + rate * at,
+                        Seconds = model.Offsets[g + 1] - model.Offsets[g],
+                    });
+                }
+            }
+            var clock = new ClockModel(rate, segments);
+            foreach (var chunk in chunks)
+                if (chunk.Peak.Found)
+                    chunk.Residual = chunk.Peak.Lag - (clock.ToTake(chunk.Centre) - chunk.Centre);
+
+            // The take's frames the recording covers.
+            double first = double.PositiveInfinity, lastTime = double.NegativeInfinity;
+            foreach (var s in segments)
+            {
+                first = Math.Min(first, s.Offset + rate * s.Start);
+                lastTime = Math.Max(lastTime, s.Offset + rate * s.End);
+            }
+            int f0 = Math.Max(0, (int)Math.Ceiling((first - s0) * take.FrameRate - 1e-6));
+            int f1 = Math.Min(take.FrameCount - 1, (int)Math.Floor((lastTime - s0) * take.FrameRate + 1e-6));
+            if (f1 - f0 < 1)
+                throw new InvalidDataException(
+                    $"{name} falls on {take.Path}'s clock at {first:0.###}-{lastTime:0.###} s, outside its frames " +
+                    $"({s0:0.###}-{s1:0.###} s): they do not overlap");
+            if ((f1 - f0) / take.FrameRate < 0.5 * shorter)
+                warnings.Add($"the recording covers only {(f1 - f0) / take.FrameRate:0.0} s of the take");
+
+            FitQuality(fine, clock, out var correlations, out var residuals);
+            return new AlignmentResult
+            {
+                Recording = name,
+                Take = take.Path,
+                Options = o,
+                RecordingStart = t0,
+                RecordingEnd = t1,
+                TakeStart = s0,
+                TakeEnd = s1,
+                OffsetsApplied = calibration != null,
+                Clock = clock,
+                Global = global,
+                Chunks = chunks,
+                Drops = drops,
+                Gaps = FindGaps(frames),
+                FirstFrame = f0,
+                LastFrame = f1,
+                FitCorrelations = correlations,
+                FitResiduals = residuals,
+                Warnings = warnings,
+            };
+        }
+
+        // ---- tracks ------------------------------------------------------------------------------------------------
+
+        Grids Build(TrackerRecording recording, MocapTake take, RecordedCalibration calibration, double rate)
+        {
+            var frames = recording.Frames;
+            int n = frames.Count;
+            var times = new double[n];
+            for (int i = 0; i < n; i++) times[i] = frames[i].Time;
+            double t0 = times[0], t1 = times[n - 1];
+            int count = (int)Math.Floor((t1 - t0) * rate + 1e-9) + 1;
+            var grids = new Grids
+            {
+                Recording = new UniformTrack[3], Take = new UniformTrack[3], Lever = new UniformTrack[3][],
+            };
+
+            int frameCount = take.FrameCount;
+            var takeTimes = new double[frameCount];
+            var allValid = new bool[frameCount];
+            for (int f = 0; f < frameCount; f++)
+            {
+                takeTimes[f] = take.TimeOf(f);
+                allValid[f] = true;
+            }
+            double s0 = takeTimes[0];
+            int takeCount = (int)Math.Floor((takeTimes[frameCount - 1] - s0) * rate + 1e-9) + 1;
+            // A take frame interval is always interpolated across, however long.
+            double takeGap = 2 / take.FrameRate;
+
+            for (int d = 0; d < 3; d++)
+            {
+                var device = (TrackerDevice)d;
+                var values = new double[n];
+                var valid = new bool[n];
+                var lever = new[] { new double[n], new double[n], new double[n] };
+                for (int i = 0; i < n; i++)
+                {
+                    var pose = frames[i][device];
+                    if (!TrackerInputGuard.IsUsable(pose)) continue;
+                    valid[i] = true;
+                    values[i] = calibration != null ? calibration.Offsets[device].Remove(pose).Position.Y
+                        : pose.Position.Y;
+                    var q = System.Numerics.Quaternion.Normalize(pose.Rotation);
+                    lever[0][i] = 2 * (q.X * q.Y + q.Z * q.W);
+                    lever[1][i] = 1 - 2 * (q.X * q.X + q.Z * q.Z);
+                    lever[2][i] = 2 * (q.Y * q.Z - q.X * q.W);
+                }
+                grids.Recording[d] = UniformTrack.Resample(times, values, valid, t0, rate, count, m_Options.MaxGap);
+                grids.Lever[d] = new UniformTrack[3];
+                for (int k = 0; k < 3; k++)
+                    grids.Lever[d][k] = UniformTrack.Resample(times, lever[k], valid, t0, rate, count,
+                        m_Options.MaxGap);
+
+                var heights = new double[frameCount];
+                for (int f = 0; f < frameCount; f++) heights[f] = take.JointPosition(device, f).Y;
+                grids.Take[d] = UniformTrack.Resample(takeTimes, heights, allValid, s0, rate, takeCount,
+                    Math.Max(takeGap, m_Options.MaxGap));
+            }
+            return grids;
+        }
+
+        List<ChunkLag> MakeChunks(double t0, double t1)
+        {
+            double length = m_Options.Chunk, duration = t1 - t0;
+            int count = Math.Max(1, (int)Math.Floor(duration / length + 1e-9));
+            if (duration - count * length >= length / 2) count++;
+            var chunks = new List<ChunkLag>(count);
+            for (int i = 0; i < count; i++)
+                chunks.Add(new ChunkLag
+                {
+                    Index = i,
+                    Start = t0 + i * length,
+                    End = i == count - 1 ? t1 : t0 + (i + 1) * length,
+                });
+            return chunks;
+        }
+
+        static List<RecordingGap> FindGaps(IReadOnlyList<TrackerFrame> frames)
+        {
+            var gaps = new List<RecordingGap>();
+            double rate = TrackerRecordingBuilder.MeasuredRate(frames);
+            double limit = Math.Max(0.1, rate > 0 ? 5 / rate : 0.1);
+            for (int i = 1; i < frames.Count; i++)
+            {
+                double gap = frames[i].Time - frames[i - 1].Time;
+                if (gap > limit) gaps.Add(new RecordingGap { Start = frames[i - 1].Time, Seconds = gap });
+            }
+            return gaps;
+        }
+
+        // ---- correlation -------------------------------------------------------------------------------------------
+
+        /// <summary>
+        /// The peak of the combined correlation of recording times [from, to) over lags [lo, hi]: coarse over the
+        /// whole window, then fine around the coarse peak.
+        /// </summary>
+        LagPeak Search(Grids fine, Grids coarse, double from, double to, double lo, double hi, double minSeconds)
+        {
+            var o = m_Options;
+            var flat = o.FlatThreshold;
+
+            // Coarse: every lag of the window.
+            var xc = coarse.Recording;
+            var yc = coarse.Take;
+            int a = Math.Max(0, (int)Math.Ceiling((from - xc[0].Start) * o.CoarseRate - 1e-9));
+            int b = Math.Min(xc[0].Count, (int)Math.Ceiling((to - xc[0].Start) * o.CoarseRate - 1e-9));
+            var active = Active(xc, a, b, flat);
+            if (active.All(x => !x)) return new LagPeak { Problem = "flat", DevicePeaks = Nan3() };
+            double origin = yc[0].Start - xc[0].Start;
+            int kLo = (int)Math.Ceiling((lo - origin) * o.CoarseRate);
+            int kHi = (int)Math.Floor((hi - origin) * o.CoarseRate);
+            int minCount = Math.Max(3, (int)(minSeconds * o.CoarseRate));
+            var r = new double[Math.Max(0, kHi - kLo + 1)];
+            int best = -1;
+            for (int k = kLo; k <= kHi; k++)
+            {
+                r[k - kLo] = Combined(xc, yc, active, a, b, k, minCount, flat, null, out _);
+                if (!double.IsNaN(r[k - kLo]) && (best < 0 || r[k - kLo] > r[best])) best = k - kLo;
+            }
+            if (best < 0) return new LagPeak { Problem = "no overlap", DevicePeaks = Nan3() };
+            double sharpness = Sharpness(r, best);
+            double coarseLag = origin + (kLo + best) / o.CoarseRate;
+
+            // Fine: a few coarse samples either side of the coarse peak, moved along while the peak is at an edge.
+            var xf = fine.Recording;
+            var yf = fine.Take;
+            int af = Math.Max(0, (int)Math.Ceiling((from - xf[0].Start) * o.Rate - 1e-9));
+            int bf = Math.Min(xf[0].Count, (int)Math.Ceiling((to - xf[0].Start) * o.Rate - 1e-9));
+            var activeFine = Active(xf, af, bf, flat);
+            for (int d = 0; d < 3; d++) activeFine[d] &= active[d];
+            double originFine = yf[0].Start - xf[0].Start;
+            int fLo = (int)Math.Ceiling((lo - originFine) * o.Rate), fHi = (int)Math.Floor((hi - originFine) * o.Rate);
+            int half = (int)Math.Ceiling(2 * o.Rate / o.CoarseRate);
+            int centre = (int)Math.Round((coarseLag - originFine) * o.Rate);
+            int minFine = Math.Max(3, (int)(minSeconds * o.Rate));
+            var values = new Dictionary<int, double>();
+            double Value(int k)
+            {
+                if (k < fLo || k > fHi) return double.NaN;
+                if (!values.TryGetValue(k, out double v))
+                {
+                    v = CombinedLever(fine, activeFine, af, bf, k, minFine, flat, null, out _);
+                    values[k] = v;
+                }
+                return v;
+            }
+            int kBest = centre;
+            for (int pass = 0; pass < 6; pass++)
+            {
+                int from0 = centre - half, to0 = centre + half;
+                kBest = int.MinValue;
+                for (int k = from0; k <= to0; k++)
+                {
+                    double v = Value(k);
+                    if (!double.IsNaN(v) && (kBest == int.MinValue || v > Value(kBest))) kBest = k;
+                }
+                if (kBest == int.MinValue) return new LagPeak { Problem = "no overlap", DevicePeaks = Nan3() };
+                bool atEdge = (kBest == from0 && kBest > fLo) || (kBest == to0 && kBest < fHi);
+                if (!atEdge) break;
+                centre = kBest;
+            }
+            double peak = Value(kBest), left = Value(kBest - 1), right = Value(kBest + 1);
+            double delta = 0;
+            if (!double.IsNaN(left) && !double.IsNaN(right))
+            {
+                double curvature = left - 2 * peak + right;
+                if (curvature < 0)
+                {
+                    delta = Math.Max(-0.5, Math.Min(0.5, 0.5 * (left - right) / curvature));
+                    peak -= 0.25 * (left - right) * delta;
+                }
+            }
+            var devicePeaks = new double[3];
+            CombinedLever(fine, activeFine, af, bf, kBest, minFine, flat, devicePeaks, out int devices);
+            return new LagPeak
+            {
+                Lag = originFine + (kBest + delta) / o.Rate,
+                Peak = peak,
+                Sharpness = sharpness,
+                DevicePeaks = devicePeaks,
+                Devices = devices,
+            };
+        }
+
+        static double[] Nan3() => new[] { double.NaN, double.NaN, double.NaN };
+
+        static bool[] Active(UniformTrack[] tracks, int a, int b, double flat)
+        {
+            var active = new bool[3];
+            for (int d = 0; d < 3; d++) active[d] = tracks[d].Spread(a, b, out int n) >= flat && n >= 3;
+            return active;
+        }
+
+        // The peak minus the best other local maximum beyond the peak's own slope (the window's ends when none).
+        static double Sharpness(double[] r, int best)
+        {
+            int left = best, right = best;
+            while (left > 0 && !double.IsNaN(r[left - 1]) && r[left - 1] <= r[left]) left--;
+            while (right < r.Length - 1 && !double.IsNaN(r[right + 1]) && r[right + 1] <= r[right]) right++;
+            double other = double.NegativeInfinity;
+            for (int i = 0; i < r.Length; i++)
+            {
+                if (i >= left && i <= right) continue;
+                if (!double.IsNaN(r[i])) other = Math.Max(other, r[i]);
+            }
+            if (double.IsNegativeInfinity(other)) other = Math.Max(r[left], r[right]);
+            return r[best] - other;
+        }
+
+        /// <summary>
+        /// The mean over the active devices of the Pearson correlation of recording samples [a, b) with take samples
+        /// shifted by <paramref name="shift"/>; NaN when no device has enough common samples that move.
+        /// </summary>
+        static double Combined(UniformTrack[] x, UniformTrack[] y, bool[] active, int a, int b, int shift,
+            int minCount, double flat, double[] perDevice, out int devices)
+        {
+            double sum = 0;
+            devices = 0;
+            for (int d = 0; d < 3; d++)
+            {
+                double r = active[d] ? Pearson(x[d], y[d], a, b, shift, minCount, flat) : double.NaN;
+                if (perDevice != null) perDevice[d] = r;
+                if (double.IsNaN(r)) continue;
+                sum += r;
+                devices++;
+            }
+            return devices > 0 ? sum / devices : double.NaN;
+        }
+
+        /// <summary>
+        /// The mean over the active devices of <see cref="LeverFit"/> at <paramref name="shift"/>; NaN when no
+        /// device has enough common samples that move.
+        /// </summary>
+        static double CombinedLever(Grids grids, bool[] active, int a, int b, int shift, int minCount, double flat,
+            double[] perDevice, out int devices)
+        {
+            double sum = 0;
+            devices = 0;
+            for (int d = 0; d < 3; d++)
+            {
+                double r = active[d]
+                    ? LeverFit(grids.Recording[d], grids.Lever[d], grids.Take[d], a, b, shift, minCount, flat)
+                    : double.NaN;
+                if (perDevice != null) perDevice[d] = r;
+                if (double.IsNaN(r)) continue;
+                sum += r;
+                devices++;
+            }
+            return devices > 0 ? sum / devices : double.NaN;
+        }
+
+        /// <summary>
+        /// How well the device's height explains its joint's at one shift once the lever arm between them is solved:
+        /// joint height = device height + c + m · v, with m the second row of the device's rotation matrix and v the
+        /// joint's place in the device's frame (least squares, lightly regularised for devices that hardly turn).
+        /// Returns the fraction of the joint height's variance explained (1: perfect), NaN without enough samples.
+        /// </summary>
+        /// <remarks>
+        /// A device sits centimetres from its joint, and that lever arm swings its height with every turn; left in,
+        /// it blurs the correlation peak by tens of milliseconds.
+        /// </remarks>
+        static double LeverFit(UniformTrack x, UniformTrack[] m, UniformTrack y, int a, int b, int shift,
+            int minCount, double flat)
+        {
+            int from = Math.Max(a, -shift), to = Math.Min(b, y.Count - shift);
+            if (to - from < minCount) return double.NaN;
+            var xv = x.Values;
+            var xo = x.Valid;
+            var yv = y.Values;
+            var yo = y.Valid;
+            var m0 = m[0].Values;
+            var m1 = m[1].Values;
+            var m2 = m[2].Values;
+            // Sums of z z^T (z = 1, m0, m1, m2), z w (w = joint - device height), w w, and of the joint's height.
+            double s0, s01 = 0, s02 = 0, s03 = 0, s11 = 0, s12 = 0, s13 = 0, s22 = 0, s23 = 0, s33 = 0;
+            double w0 = 0, w1 = 0, w2 = 0, w3 = 0, ww = 0, sy = 0, syy = 0;
+            int n = 0;
+            for (int i = from; i < to; i++)
+            {
+                int j = i + shift;
+                if (!xo[i] || !yo[j]) continue;
+                double u1 = m0[i], u2 = m1[i], u3 = m2[i], v = yv[j], w = v - xv[i];
+                s01 += u1;
+                s02 += u2;
+                s03 += u3;
+                s11 += u1 * u1;
+                s12 += u1 * u2;
+                s13 += u1 * u3;
+                s22 += u2 * u2;
+                s23 += u2 * u3;
+                s33 += u3 * u3;
+                w0 += w;
+                w1 += u1 * w;
+                w2 += u2 * w;
+                w3 += u3 * w;
+                ww += w * w;
+                sy += v;
+                syy += v * v;
+                n++;
+            }
+            if (n < minCount) return double.NaN;
+            double tss = syy - sy * sy / n;
+            if (!(tss > flat * flat * n)) return double.NaN;
+            s0 = n;
+            double ridge = 1e-4 * n;
+            var a4 = new double[4, 4]
+            {
+                { s0, s01, s02, s03 },
+                { s01, s11 + ridge, s12, s13 },
+                { s02, s12, s22 + ridge, s23 },
+                { s03, s13, s23, s33 + ridge },
+            };
+            var rhs = new[] { w0, w1, w2, w3 };
+            var beta = Solve4(a4, rhs);
+            double explained = beta[0] * w0 + beta[1] * w1 + beta[2] * w2 + beta[3] * w3;
+            double rss = Math.Max(0, ww - explained);
+            return 1 - rss / tss;
+        }
+
+        static double[] Solve4(double[,] a, double[] b)
+        {
+            const int n = 4;
+            for (int c = 0; c < n; c++)
+            {
+                int p = c;
+                for (int r = c + 1; r < n; r++)
+                    if (Math.Abs(a[r, c]) > Math.Abs(a[p, c])) p = r;
+                if (p != c)
+                {
+                    for (int k = 0; k < n; k++) (a[c, k], a[p, k]) = (a[p, k], a[c, k]);
+                    (b[c], b[p]) = (b[p], b[c]);
+                }
+                if (a[c, c] == 0) return new double[n];
+                for (int r = c + 1; r < n; r++)
+                {
+                    double f = a[r, c] / a[c, c];
+                    for (int k = c; k < n; k++) a[r, k] -= f * a[c, k];
+                    b[r] -= f * b[c];
+                }
+            }
+            var x = new double[n];
+            for (int r = n - 1; r >= 0; r--)
+            {
+                double sum = b[r];
+                for (int k = r + 1; k < n; k++) sum -= a[r, k] * x[k];
+                x[r] = sum / a[r, r];
+            }
+            return x;
+        }
+
+        static double Pearson(UniformTrack x, UniformTrack y, int a, int b, int shift, int minCount, double flat)
+        {
+            int from = Math.Max(a, -shift), to = Math.Min(b, y.Count - shift);
+            if (to - from < minCount) return double.NaN;
+            var xv = x.Values;
+            var xo = x.Valid;
+            var yv = y.Values;
+            var yo = y.Valid;
+            double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+            int n = 0;
+            for (int i = from; i < to; i++)
+            {
+                int j = i + shift;
+                if (!xo[i] || !yo[j]) continue;
+                double u = xv[i], v = yv[j];
+                sx += u;
+                sy += v;
+                sxx += u * u;
+                syy += v * v;
+                sxy += u * v;
+                n++;
+            }
+            if (n < minCount) return double.NaN;
+            double vx = sxx - sx * sx / n, vy = syy - sy * sy / n;
+            if (!(vy > flat * flat * n) || !(vx > 0)) return double.NaN;
+            return (sxy - sx * sy / n) / Math.Sqrt(vx * vy);
+        }
+
+        // ---- clock model -------------------------------------------------------------------------------------------
+
+        sealed class LineFit
+        {
+            public double Rate;
+            public double[] Offsets;
+        }
+
+        LineFit Fit(List<ChunkLag> chunks, LagPeak global, string name, string take, double t0, double t1,
+            List<string> warnings, out List<List<ChunkLag>> groups)
+        {
+            var o = m_Options;
+            var usable = new List<ChunkLag>();
+            foreach (var c in chunks)
+            {
+                if (!c.Peak.Found) c.Note = c.Peak.Problem;
+                else if (c.Peak.Peak < o.MinPeak) c.Note = $"peak {c.Peak.Peak:0.00} under {o.MinPeak:0.00}";
+                else if (c.Peak.Sharpness < o.MinSharpness)
+                    c.Note = $"sharpness {c.Peak.Sharpness:0.000} under {o.MinSharpness:0.000}";
+                else usable.Add(c);
+            }
+            if (usable.Count == 0)
+            {
+                if (!(global.Peak >= o.MinPeak))
+                    throw new InvalidDataException(
+                        $"{name} does not correlate with {take}: the best combined correlation of the vertical tracks " +
+                        $"is {global.Peak:0.00} (at a lag of {global.Lag:0.###} s), under {o.MinPeak:0.00}, and no " +
+                        "chunk peaks clearly; are they recordings of the same motion, made at the same time?");
+                warnings.Add("no chunk peaked clearly: one offset from the whole recording, drift not measured");
+                groups = new List<List<ChunkLag>> { new List<ChunkLag>() };
+                return new LineFit { Rate = 1, Offsets = new[] { global.Lag } };
+            }
+
+            // Steps: neighbours whose lags differ by more than the drift explains. A stretch confirmed by one chunk
+            // alone is an outlier, not a step and back.
+            while (true)
+            {
+                groups = Split(usable);
+                if (groups.Count == 1) break;
+                var lone = groups.FirstOrDefault(g => g.Count == 1);
+                if (lone == null) break;
+                lone[0].Note = "outlier: its lag is off both neighbours' and no other chunk confirms it";
+                usable.Remove(lone[0]);
+            }
+
+            LineFit fit = null;
+            for (int pass = 0; pass < 4; pass++)
+            {
+                fit = Solve(groups);
+                var residuals = new List<double>();
+                for (int g = 0; g < groups.Count; g++)
+                    foreach (var c in groups[g])
+                        residuals.Add(Math.Abs(c.Peak.Lag - (fit.Offsets[g] + (fit.Rate - 1) * c.Centre)));
+                var sorted = residuals.OrderBy(x => x).ToList();
+                double sigma = 1.4826 * sorted[sorted.Count / 2];
+                double limit = Math.Max(4 * sigma, 0.001);
+                bool dropped = false;
+                for (int g = 0; g < groups.Count; g++)
+                {
+                    for (int i = groups[g].Count - 1; i >= 0 && groups[g].Count > 1; i--)
+                    {
+                        var c = groups[g][i];
+                        double res = c.Peak.Lag - (fit.Offsets[g] + (fit.Rate - 1) * c.Centre);
+                        if (Math.Abs(res) <= limit) continue;
+                        c.Note = $"outlier: {res * 1000:0.0} ms off the clock model";
+                        groups[g].RemoveAt(i);
+                        dropped = true;
+                    }
+                }
+                if (!dropped) break;
+            }
+            for (int g = 0; g < groups.Count; g++)
+                foreach (var c in groups[g])
+                {
+                    c.Used = true;
+                    c.Segment = g;
+                }
+            if (groups.All(g => g.Count < 2))
+                warnings.Add("no two confident chunks in one stretch: the drift is not measured (taken as 0 ppm)");
+            int left = chunks.Count(c => !c.Used);
+            if (left > 0) warnings.Add($"{left} of {chunks.Count} chunks left out of the clock model (see their notes)");
+            return fit;
+        }
+
+        List<List<ChunkLag>> Split(List<ChunkLag> usable)
+        {
+            var slopes = new List<double>();
+            for (int i = 1; i < usable.Count; i++)
+                slopes.Add((usable[i].Peak.Lag - usable[i - 1].Peak.Lag) / (usable[i].Centre - usable[i - 1].Centre));
+            slopes.Sort();
+            double slope = slopes.Count > 0 ? slopes[slopes.Count / 2] : 0;
+            var groups = new List<List<ChunkLag>> { new List<ChunkLag> { usable[0] } };
+            for (int i = 1; i < usable.Count; i++)
+            {
+                double step = usable[i].Peak.Lag - usable[i - 1].Peak.Lag -
+                              slope * (usable[i].Centre - usable[i - 1].Centre);
+                if (Math.Abs(step) > m_Options.StepThreshold) groups.Add(new List<ChunkLag>());
+                groups[groups.Count - 1].Add(usable[i]);
+            }
+            return groups;
+        }
+
+        // Least squares: one slope for all groups, one intercept per group (lag = intercept + slope * time).
+        static LineFit Solve(List<List<ChunkLag>> groups)
+        {
+            double num = 0, den = 0;
+            var means = new (double T, double L)[groups.Count];
+            for (int g = 0; g < groups.Count; g++)
+            {
+                double mt = groups[g].Average(c => c.Centre), ml = groups[g].Average(c => c.Peak.Lag);
+                means[g] = (mt, ml);
+                foreach (var c in groups[g])
+                {
+                    num += (c.Centre - mt) * (c.Peak.Lag - ml);
+                    den += (c.Centre - mt) * (c.Centre - mt);
+                }
+            }
+            double slope = den > 1e-9 ? num / den : 0;
+            var offsets = new double[groups.Count];
+            for (int g = 0; g < groups.Count; g++) offsets[g] = means[g].L - slope * means[g].T;
+            return new LineFit { Rate = 1 + slope, Offsets = offsets };
+        }
+
+        /// <summary>
+        /// Where between chunk <paramref name="a"/> (on the line of offset <paramref name="offsetA"/>) and chunk
+        /// <paramref name="b"/> (offset <paramref name="offsetB"/>) the recording switches lines: the time that
+        /// splits the stretch from a's start to b's end so that the heights before it match the take on a's line and
+        /// those after it on b's, least squares.
+        /// </summary>
+        double Locate(Grids fine, ChunkLag a, ChunkLag b, double offsetA, double offsetB, double rate)
+        {
+            double from = a.Start, to = b.End;
+            int n = Math.Max(2, (int)Math.Floor((to - from) * k_LocateRate) + 1);
+            var costA = new double[n];
+            var costB = new double[n];
+            for (int d = 0; d < 3; d++)
+            {
+                var x = fine.Recording[d];
+                var y = fine.Take[d];
+                int ia = (int)Math.Ceiling((from - x.Start) * x.Rate), ib = (int)Math.Ceiling((to - x.Start) * x.Rate);
+                if (x.Spread(ia, ib, out _) < m_Options.FlatThreshold) continue;
+                var eA = new double[n];
+                var eB = new double[n];
+                var ok = new bool[n];
+                for (int i = 0; i < n; i++)
+                {
+                    double t = from + i / k_LocateRate;
+                    double v = 0, ya = 0, yb = 0;
+                    ok[i] = x.TryAt(t, out v) && y.TryAt(offsetA + rate * t, out ya) &&
+                            y.TryAt(offsetB + rate * t, out yb);
+                    if (!ok[i]) continue;
+                    eA[i] = v - ya;
+                    eB[i] = v - yb;
+                }
+                // Device and joint heights differ by a near constant: take each line's own, where it surely holds.
+                double cA = Median(eA, ok, from, a.Start, a.End), cB = Median(eB, ok, from, b.Start, b.End);
+                for (int i = 0; i < n; i++)
+                {
+                    if (!ok[i]) continue;
+                    costA[i] += (eA[i] - cA) * (eA[i] - cA);
+                    costB[i] += (eB[i] - cB) * (eB[i] - cB);
+                }
+            }
+            // cost(i) = sum of a's errors before i + b's from i on.
+            var after = new double[n + 1];
+            for (int i = n - 1; i >= 0; i--) after[i] = after[i + 1] + costB[i];
+            double before = 0, best = double.PositiveInfinity;
+            int at = 0;
+            for (int i = 0; i <= n; i++)
+            {
+                double cost = before + after[i];
+                if (cost < best)
+                {
+                    best = cost;
+                    at = i;
+                }
+                if (i < n) before += costA[i];
+            }
+            return Math.Min(to, from + at / k_LocateRate);
+        }
+
+        static double Median(double[] values, bool[] ok, double from, double start, double end)
+        {
+            var list = new List<double>();
+            for (int i = 0; i < values.Length; i++)
+            {
+                double t = from + i / k_LocateRate;
+                if (ok[i] && t >= start && t < end) list.Add(values[i]);
+            }
+            if (list.Count == 0) return 0;
+            list.Sort();
+            return list[list.Count / 2];
+        }
+
+        void FitQuality(Grids fine, ClockModel clock, out double[] correlations, out double[] residuals)
+        {
+            correlations = new double[3];
+            residuals = new double[3];
+            for (int d = 0; d < 3; d++)
+            {
+                var x = fine.Recording[d];
+                var y = fine.Take[d];
+                double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+                int n = 0;
+                for (int i = 0; i < x.Count; i += 5)
+                {
+                    if (!x.Valid[i]) continue;
+                    double t = x.TimeOf(i);
+                    if (!y.TryAt(clock.ToTake(t), out double v)) continue;
+                    double u = x.Values[i];
+                    sx += u;
+                    sy += v;
+                    sxx += u * u;
+                    syy += v * v;
+                    sxy += u * v;
+                    n++;
+                }
+                double vx = n > 1 ? sxx - sx * sx / n : 0, vy = n > 1 ? syy - sy * sy / n : 0;
+                bool moves = n > 10 && vx > m_Options.FlatThreshold * m_Options.FlatThreshold * n &&
+                             vy > m_Options.FlatThreshold * m_Options.FlatThreshold * n;
+                correlations[d] = moves ? (sxy - sx * sy / n) / Math.Sqrt(vx * vy) : double.NaN;
+                // Mean square of (u - mean u) - (v - mean v).
+                double ms = n > 1 ? (vx + vy - 2 * (sxy - sx * sy / n)) / n : double.NaN;
+                residuals[d] = moves ? Math.Sqrt(Math.Max(0, ms)) : double.NaN;
+            }
+        }
+    }
+}
