@@ -82,6 +82,8 @@ namespace TemporalIK.Cli
             root.Subcommands.Add(RenderCommand.Create());
             root.Subcommands.Add(DemoCommand.Create());
             root.Subcommands.Add(HidCommands.Create());
+            root.Subcommands.Add(AlignCommand.Create());
+            root.Subcommands.Add(OffsetsCommand.Create());
             return root;
         }
     }

@@ -12,7 +12,7 @@ namespace TemporalIK.Cli.Commands
     /// <summary>
     /// <c>temporalik synth BVH -o rec.csv</c>: a tracker recording (DESIGN.md CSV) synthesised from mocap.
     /// </summary>
-    public static class SynthCommand
+    public static partial class SynthCommand
     {
         public static Command Create()
         {
@@ -36,10 +36,14 @@ namespace TemporalIK.Cli.Commands
             cmd.Options.Add(output);
             cmd.Options.Add(fps);
             cmd.Options.Add(offsets);
+            var simulation = new SimulationOptions(cmd);
             cmd.SetAction(parse =>
             {
                 try
                 {
+                    if (simulation.Requested(parse))
+                        return simulation.Run(parse, parse.GetValue(bvh), parse.GetValue(fps), parse.GetValue(offsets),
+                            parse.GetValue(output));
                     var document = BvhReader.Read(parse.GetValue(bvh));
                     var motion = CanonicalMotionLoader.Load(document, out var rig);
                     var rate = parse.GetValue(fps);

@@ -25,7 +25,8 @@ namespace TemporalIK.Tools.Alignment
         /// <summary>Length of the chunks of the recording whose lags the clock model is fitted to, seconds.</summary>
         public double Chunk { get; set; } = 10;
 
-        /// <summary>A chunk whose combined correlation peak is lower than this is not used for the clock model.</summary>
+        /// <summary>A chunk whose combined correlation peak is lower than this is not used for the clock
+        /// model.</summary>
         public double MinPeak { get; set; } = 0.5;
 
         /// <summary>
@@ -53,7 +54,8 @@ namespace TemporalIK.Tools.Alignment
         {
             Positive(Rate, "--rate");
             Positive(CoarseRate, "the coarse rate");
-            if (CoarseRate > Rate) throw new ArgumentException($"the coarse rate {CoarseRate} Hz exceeds --rate {Rate} Hz");
+            if (CoarseRate > Rate)
+                throw new ArgumentException($"the coarse rate {CoarseRate} Hz exceeds --rate {Rate} Hz");
             Positive(MaxLag, "--max-lag");
             Positive(Chunk, "--chunk");
             Positive(StepThreshold, "the step threshold");

@@ -3,7 +3,8 @@ using TemporalIK.Core.Serialization;
 
 namespace TemporalIK.Tools.Alignment
 {
-    /// <summary>What <see cref="RecordingAligner.Align"/> found: the clock model, each chunk's lag, steps and gaps.</summary>
+    /// <summary>What <see cref="RecordingAligner.Align"/> found: the clock model, each chunk's lag, steps and
+    /// gaps.</summary>
     public sealed class AlignmentResult
     {
         static readonly string[] s_Devices = { "head", "leftHand", "rightHand" };
@@ -63,14 +64,15 @@ namespace TemporalIK.Tools.Alignment
         public int LastFrame { get; set; }
 
         /// <summary>
-        /// Per device (head, left, right), the Pearson correlation of its vertical track with its joint's over the
-        /// whole recording once aligned by the clock model (NaN: not enough motion).
+        /// Per device (head, left, right), over the whole recording once aligned by the clock model: the fraction of
+        /// its joint height's variance that the device's height explains, with its lever arm solved (1: all; NaN:
+        /// too little motion).
         /// </summary>
-        public IReadOnlyList<double> FitCorrelations { get; set; }
+        public IReadOnlyList<double> FitExplained { get; set; }
 
         /// <summary>
-        /// Per device, the root mean square difference of the two vertical tracks once aligned and their means
-        /// taken off, metres (NaN: not enough motion).
+        /// Per device, the root mean square of what is left of the joint's height after that fit, metres (NaN: too
+        /// little motion).
         /// </summary>
         public IReadOnlyList<double> FitResiduals { get; set; }
 
@@ -117,7 +119,7 @@ namespace TemporalIK.Tools.Alignment
             for (int d = 0; d < 3; d++)
             {
                 var device = JsonValue.NewObject();
-                if (!double.IsNaN(FitCorrelations[d])) device.Set("correlation", Round(FitCorrelations[d], 4));
+                if (!double.IsNaN(FitExplained[d])) device.Set("explained", Round(FitExplained[d], 5));
                 if (!double.IsNaN(FitResiduals[d])) device.Set("residualMm", Round(FitResiduals[d] * 1000, 2));
                 fit.Set(s_Devices[d], device);
             }
@@ -133,7 +135,8 @@ namespace TemporalIK.Tools.Alignment
                 .Set("recordingClockPpm", Round(Clock.RecordingClockPpm, 2))
                 .Set("rate", Clock.Rate)
                 .Set("offsetsApplied", OffsetsApplied)
-                .Set("recordingSeconds", JsonValue.FromDoubles(new[] { Round(RecordingStart, 6), Round(RecordingEnd, 6) }))
+                .Set("recordingSeconds",
+                    JsonValue.FromDoubles(new[] { Round(RecordingStart, 6), Round(RecordingEnd, 6) }))
                 .Set("takeSeconds", JsonValue.FromDoubles(new[] { Round(TakeStart, 6), Round(TakeEnd, 6) }))
                 .Set("frames", JsonValue.FromInts(new[] { FirstFrame, LastFrame }))
                 .Set("global", global)

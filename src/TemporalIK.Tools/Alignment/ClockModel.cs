@@ -31,7 +31,8 @@ namespace TemporalIK.Tools.Alignment
         /// <summary>The segments in recording-time order.</summary>
         public IReadOnlyList<ClockSegment> Segments { get; }
 
-        /// <summary>The segment holding recording time <paramref name="time"/> (the first or last outside them).</summary>
+        /// <summary>The segment holding recording time <paramref name="time"/> (the first or last outside
+        /// them).</summary>
         public int SegmentOf(double time)
         {
             for (int s = 0; s < Segments.Count - 1; s++)

@@ -8,7 +8,8 @@ namespace TemporalIK.Tools.Alignment
     /// </summary>
     public sealed class LagPeak
     {
-        /// <summary>Take time minus recording time at the peak, seconds (sub-sample: parabolic interpolation).</summary>
+        /// <summary>Take time minus recording time at the peak, seconds (sub-sample: parabolic
+        /// interpolation).</summary>
         public double Lag { get; set; }
 
         /// <summary>The combined correlation at the peak: the mean of the devices' Pearson correlations.</summary>
@@ -20,7 +21,8 @@ namespace TemporalIK.Tools.Alignment
         /// </summary>
         public double Sharpness { get; set; }
 
-        /// <summary>Each device's correlation at the peak (head, left, right); NaN where the device was left out.</summary>
+        /// <summary>Each device's correlation at the peak (head, left, right); NaN where the device was left
+        /// out.</summary>
         public IReadOnlyList<double> DevicePeaks { get; set; }
 
         /// <summary>Devices that took part (their track moved enough and overlapped enough).</summary>

@@ -62,8 +62,8 @@ namespace TemporalIK.Tools.Alignment
             var frames = recording.Frames;
             if (frames.Count < 2 || recording.Duration < 1)
                 throw new InvalidDataException(
-                    $"{name}: {frames.Count} sample(s) over {recording.Duration:0.###} s; alignment needs at least 1 s " +
-                    "of samples");
+                    $"{name}: {frames.Count} sample(s) over {recording.Duration:0.###} s; alignment needs at least " +
+                    "1 s of samples");
             double t0 = frames[0].Time, t1 = frames[frames.Count - 1].Time;
             double s0 = take.TimeOf(0), s1 = take.TimeOf(take.FrameCount - 1);
             if (s1 - s0 < 1)
@@ -88,15 +88,17 @@ namespace TemporalIK.Tools.Alignment
                         "vertical motion (crouch, raise and lower the hands) for alignment");
                 throw new InvalidDataException(
                     $"{name} (samples {t0:0.###}-{t1:0.###} s) and {take.Path} (frames at {s0:0.###}-{s1:0.###} s) " +
-                    $"overlap by less than half the shorter at every lag from {lo:0.###} to {hi:0.###} s; record both " +
-                    "at once, or say where the recording starts on the take with --expected-start (and --max-lag)");
+                    $"overlap by less than half the shorter at every lag from {lo:0.###} to {hi:0.###} s; record " +
+                    "both at once, or say where the recording starts on the take with --expected-start (and " +
+                    "--max-lag)");
             }
 
             var chunks = MakeChunks(t0, t1);
             foreach (var chunk in chunks)
                 chunk.Peak = Search(fine, coarse, chunk.Start, chunk.End, lo, hi, 0.5 * (chunk.End - chunk.Start));
 
-            var model = Fit(chunks, global, name, take.Path, t0, t1, warnings, out var groups);
+            var model = Fit(chunks, global, (a, b) => Search(fine, coarse, a, b, lo, hi, 0.5 * (b - a)), name,
+                take.Path, lo, hi, warnings, out var groups);
             var drops = new List<DroppedStretch>();
             var segments = new List<ClockSegment>();
             double rate = model.Rate;
@@ -143,7 +145,7 @@ namespace TemporalIK.Tools.Alignment
             if ((f1 - f0) / take.FrameRate < 0.5 * shorter)
                 warnings.Add($"the recording covers only {(f1 - f0) / take.FrameRate:0.0} s of the take");
 
-            FitQuality(fine, clock, out var correlations, out var residuals);
+            FitQuality(fine, clock, out var explained, out var residuals);
             return new AlignmentResult
             {
                 Recording = name,
@@ -161,7 +163,7 @@ namespace TemporalIK.Tools.Alignment
                 Gaps = FindGaps(frames),
                 FirstFrame = f0,
                 LastFrame = f1,
-                FitCorrelations = correlations,
+                FitExplained = explained,
                 FitResiduals = residuals,
                 Warnings = warnings,
             };
@@ -439,50 +441,76 @@ namespace TemporalIK.Tools.Alignment
             var m0 = m[0].Values;
             var m1 = m[1].Values;
             var m2 = m[2].Values;
-            // Sums of z z^T (z = 1, m0, m1, m2), z w (w = joint - device height), w w, and of the joint's height.
-            double s0, s01 = 0, s02 = 0, s03 = 0, s11 = 0, s12 = 0, s13 = 0, s22 = 0, s23 = 0, s33 = 0;
-            double w0 = 0, w1 = 0, w2 = 0, w3 = 0, ww = 0, sy = 0, syy = 0;
-            int n = 0;
+            var sums = new LeverSums();
             for (int i = from; i < to; i++)
             {
                 int j = i + shift;
-                if (!xo[i] || !yo[j]) continue;
-                double u1 = m0[i], u2 = m1[i], u3 = m2[i], v = yv[j], w = v - xv[i];
-                s01 += u1;
-                s02 += u2;
-                s03 += u3;
-                s11 += u1 * u1;
-                s12 += u1 * u2;
-                s13 += u1 * u3;
-                s22 += u2 * u2;
-                s23 += u2 * u3;
-                s33 += u3 * u3;
-                w0 += w;
-                w1 += u1 * w;
-                w2 += u2 * w;
-                w3 += u3 * w;
-                ww += w * w;
-                sy += v;
-                syy += v * v;
-                n++;
+                if (xo[i] && yo[j]) sums.Add(xv[i], m0[i], m1[i], m2[i], yv[j]);
             }
-            if (n < minCount) return double.NaN;
-            double tss = syy - sy * sy / n;
-            if (!(tss > flat * flat * n)) return double.NaN;
-            s0 = n;
-            double ridge = 1e-4 * n;
-            var a4 = new double[4, 4]
+            if (sums.Count < minCount) return double.NaN;
+            return sums.Explained(flat, out _);
+        }
+
+        /// <summary>
+        /// The sums of the least-squares lever arm fit: joint height y = device height x + c + m · v, unknowns c and v.
+        /// </summary>
+        struct LeverSums
+        {
+            double m_S01, m_S02, m_S03, m_S11, m_S12, m_S13, m_S22, m_S23, m_S33;
+            double m_W0, m_W1, m_W2, m_W3, m_WW, m_Y, m_YY;
+
+            public int Count { get; private set; }
+
+            [System.Runtime.CompilerServices.MethodImpl(
+                System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]
+            public void Add(double x, double u1, double u2, double u3, double y)
             {
-                { s0, s01, s02, s03 },
-                { s01, s11 + ridge, s12, s13 },
-                { s02, s12, s22 + ridge, s23 },
-                { s03, s13, s23, s33 + ridge },
-            };
-            var rhs = new[] { w0, w1, w2, w3 };
-            var beta = Solve4(a4, rhs);
-            double explained = beta[0] * w0 + beta[1] * w1 + beta[2] * w2 + beta[3] * w3;
-            double rss = Math.Max(0, ww - explained);
-            return 1 - rss / tss;
+                double w = y - x;
+                m_S01 += u1;
+                m_S02 += u2;
+                m_S03 += u3;
+                m_S11 += u1 * u1;
+                m_S12 += u1 * u2;
+                m_S13 += u1 * u3;
+                m_S22 += u2 * u2;
+                m_S23 += u2 * u3;
+                m_S33 += u3 * u3;
+                m_W0 += w;
+                m_W1 += u1 * w;
+                m_W2 += u2 * w;
+                m_W3 += u3 * w;
+                m_WW += w * w;
+                m_Y += y;
+                m_YY += y * y;
+                Count++;
+            }
+
+            /// <summary>
+            /// The fraction of the joint height's variance explained (NaN when it varies less than
+            /// <paramref name="flat"/>), and the residual's root mean square.
+            /// </summary>
+            public double Explained(double flat, out double rms)
+            {
+                int n = Count;
+                rms = double.NaN;
+                if (n < 4) return double.NaN;
+                double tss = m_YY - m_Y * m_Y / n;
+                if (!(tss > flat * flat * n)) return double.NaN;
+                // Lightly regularised so that a device that hardly turns keeps a short lever arm.
+                double ridge = 1e-4 * n;
+                var a = new double[4, 4]
+                {
+                    { n, m_S01, m_S02, m_S03 },
+                    { m_S01, m_S11 + ridge, m_S12, m_S13 },
+                    { m_S02, m_S12, m_S22 + ridge, m_S23 },
+                    { m_S03, m_S13, m_S23, m_S33 + ridge },
+                };
+                var beta = Solve4(a, new[] { m_W0, m_W1, m_W2, m_W3 });
+                double explained = beta[0] * m_W0 + beta[1] * m_W1 + beta[2] * m_W2 + beta[3] * m_W3;
+                double rss = Math.Max(0, m_WW - explained);
+                rms = Math.Sqrt(rss / n);
+                return 1 - rss / tss;
+            }
         }
 
         static double[] Solve4(double[,] a, double[] b)
@@ -552,42 +580,85 @@ namespace TemporalIK.Tools.Alignment
             public double[] Offsets;
         }
 
-        LineFit Fit(List<ChunkLag> chunks, LagPeak global, string name, string take, double t0, double t1,
-            List<string> warnings, out List<List<ChunkLag>> groups)
+        LineFit Fit(List<ChunkLag> chunks, LagPeak global, Func<double, double, LagPeak> search, string name,
+            string take, double lo, double hi, List<string> warnings, out List<List<ChunkLag>> groups)
         {
             var o = m_Options;
-            var usable = new List<ChunkLag>();
-            foreach (var c in chunks)
+            bool Usable(ChunkLag c)
             {
                 if (!c.Peak.Found) c.Note = c.Peak.Problem;
                 else if (c.Peak.Peak < o.MinPeak) c.Note = $"peak {c.Peak.Peak:0.00} under {o.MinPeak:0.00}";
                 else if (c.Peak.Sharpness < o.MinSharpness)
                     c.Note = $"sharpness {c.Peak.Sharpness:0.000} under {o.MinSharpness:0.000}";
-                else usable.Add(c);
+                else return true;
+                return false;
             }
+            var usable = chunks.Where(Usable).ToList();
             if (usable.Count == 0)
             {
                 if (!(global.Peak >= o.MinPeak))
                     throw new InvalidDataException(
-                        $"{name} does not correlate with {take}: the best combined correlation of the vertical tracks " +
-                        $"is {global.Peak:0.00} (at a lag of {global.Lag:0.###} s), under {o.MinPeak:0.00}, and no " +
-                        "chunk peaks clearly; are they recordings of the same motion, made at the same time?");
+                        $"{name} does not correlate with {take}: the best combined correlation of the vertical " +
+                        $"tracks is {global.Peak:0.00} (at a lag of {global.Lag:0.###} s), under {o.MinPeak:0.00}, " +
+                        $"and no chunk peaks clearly, searching lags from {lo:0.###} to {hi:0.###} s; are they " +
+                        "recordings of the same motion, made at the same time? (If the recording started well after " +
+                        "the take, say where with --expected-start; --max-lag widens the search)");
                 warnings.Add("no chunk peaked clearly: one offset from the whole recording, drift not measured");
                 groups = new List<List<ChunkLag>> { new List<ChunkLag>() };
                 return new LineFit { Rate = 1, Offsets = new[] { global.Lag } };
             }
 
-            // Steps: neighbours whose lags differ by more than the drift explains. A stretch confirmed by one chunk
-            // alone is an outlier, not a step and back.
+            // Steps: neighbours whose lags differ by more than the drift explains. A chunk next to a step may hold
+            // it, and then its lag is neither side's: such chunks are halved (down to a quarter chunk) while their
+            // halves disagree. A stretch of one piece that is not one lag throughout, or that leaves the stretches
+            // either side of it in agreement, is an outlier (or holds the step), not a stretch of its own.
+            var homogeneous = new HashSet<ChunkLag>();
+            var tried = new HashSet<ChunkLag>();
+            double shortest = o.Chunk / 4 - 1e-9;
             while (true)
             {
                 groups = Split(usable);
-                if (groups.Count == 1) break;
-                var lone = groups.FirstOrDefault(g => g.Count == 1);
-                if (lone == null) break;
-                lone[0].Note = "outlier: its lag is off both neighbours' and no other chunk confirms it";
-                usable.Remove(lone[0]);
+                bool halved = false;
+                for (int g = 0; g + 1 < groups.Count && !halved; g++)
+                {
+                    foreach (var c in new[] { groups[g][groups[g].Count - 1], groups[g + 1][0] })
+                    {
+                        if (homogeneous.Contains(c) || tried.Contains(c) || (c.End - c.Start) / 2 < shortest) continue;
+                        tried.Add(c);
+                        double middle = 0.5 * (c.Start + c.End);
+                        var a = new ChunkLag { Start = c.Start, End = middle, Peak = search(c.Start, middle) };
+                        var b = new ChunkLag { Start = middle, End = c.End, Peak = search(middle, c.End) };
+                        bool bothUsable = Usable(a) & Usable(b);
+                        if (bothUsable && Math.Abs(a.Peak.Lag - b.Peak.Lag) > o.StepThreshold)
+                        {
+                            int i = chunks.IndexOf(c);
+                            chunks.RemoveAt(i);
+                            chunks.InsertRange(i, new[] { a, b });
+                            int u = usable.IndexOf(c);
+                            usable.RemoveAt(u);
+                            usable.InsertRange(u, new[] { a, b });
+                            halved = true;
+                            break;
+                        }
+                        if (bothUsable) homogeneous.Add(c);
+                    }
+                }
+                if (halved) continue;
+                ChunkLag outlier = null;
+                for (int g = 0; g < groups.Count && outlier == null && groups.Count > 1; g++)
+                {
+                    if (groups[g].Count != 1) continue;
+                    var c = groups[g][0];
+                    bool excursion = g > 0 && g + 1 < groups.Count &&
+                                     !IsStep(groups[g - 1][groups[g - 1].Count - 1], groups[g + 1][0], usable);
+                    if (!homogeneous.Contains(c) || excursion) outlier = c;
+                }
+                if (outlier == null) break;
+                outlier.Note = "outlier: its lag is off its neighbours' and no other piece confirms it (or it " +
+                               "holds the step)";
+                usable.Remove(outlier);
             }
+            for (int i = 0; i < chunks.Count; i++) chunks[i].Index = i;
 
             LineFit fit = null;
             for (int pass = 0; pass < 4; pass++)
@@ -624,23 +695,32 @@ namespace TemporalIK.Tools.Alignment
             if (groups.All(g => g.Count < 2))
                 warnings.Add("no two confident chunks in one stretch: the drift is not measured (taken as 0 ppm)");
             int left = chunks.Count(c => !c.Used);
-            if (left > 0) warnings.Add($"{left} of {chunks.Count} chunks left out of the clock model (see their notes)");
+            if (left > 0)
+                warnings.Add($"{left} of {chunks.Count} chunks left out of the clock model (see their notes)");
             return fit;
         }
 
-        List<List<ChunkLag>> Split(List<ChunkLag> usable)
+        // The drift between neighbours, as the median of their slopes that a clock could have (under 1000 ppm).
+        static double Drift(List<ChunkLag> usable)
         {
             var slopes = new List<double>();
             for (int i = 1; i < usable.Count; i++)
                 slopes.Add((usable[i].Peak.Lag - usable[i - 1].Peak.Lag) / (usable[i].Centre - usable[i - 1].Centre));
-            slopes.Sort();
-            double slope = slopes.Count > 0 ? slopes[slopes.Count / 2] : 0;
+            var plausible = slopes.Where(x => Math.Abs(x) < 1e-3).ToList();
+            var chosen = plausible.Count > 0 ? plausible : slopes;
+            chosen.Sort();
+            return chosen.Count > 0 ? chosen[chosen.Count / 2] : 0;
+        }
+
+        bool IsStep(ChunkLag a, ChunkLag b, List<ChunkLag> usable) =>
+            Math.Abs(b.Peak.Lag - a.Peak.Lag - Drift(usable) * (b.Centre - a.Centre)) > m_Options.StepThreshold;
+
+        List<List<ChunkLag>> Split(List<ChunkLag> usable)
+        {
             var groups = new List<List<ChunkLag>> { new List<ChunkLag> { usable[0] } };
             for (int i = 1; i < usable.Count; i++)
             {
-                double step = usable[i].Peak.Lag - usable[i - 1].Peak.Lag -
-                              slope * (usable[i].Centre - usable[i - 1].Centre);
-                if (Math.Abs(step) > m_Options.StepThreshold) groups.Add(new List<ChunkLag>());
+                if (IsStep(usable[i - 1], usable[i], usable)) groups.Add(new List<ChunkLag>());
                 groups[groups.Count - 1].Add(usable[i]);
             }
             return groups;
@@ -738,36 +818,23 @@ namespace TemporalIK.Tools.Alignment
             return list[list.Count / 2];
         }
 
-        void FitQuality(Grids fine, ClockModel clock, out double[] correlations, out double[] residuals)
+        void FitQuality(Grids fine, ClockModel clock, out double[] explained, out double[] residuals)
         {
-            correlations = new double[3];
+            explained = new double[3];
             residuals = new double[3];
             for (int d = 0; d < 3; d++)
             {
                 var x = fine.Recording[d];
+                var m = fine.Lever[d];
                 var y = fine.Take[d];
-                double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
-                int n = 0;
+                var sums = new LeverSums();
                 for (int i = 0; i < x.Count; i += 5)
                 {
-                    if (!x.Valid[i]) continue;
-                    double t = x.TimeOf(i);
-                    if (!y.TryAt(clock.ToTake(t), out double v)) continue;
-                    double u = x.Values[i];
-                    sx += u;
-                    sy += v;
-                    sxx += u * u;
-                    syy += v * v;
-                    sxy += u * v;
-                    n++;
+                    if (!x.Valid[i] || !y.TryAt(clock.ToTake(x.TimeOf(i)), out double v)) continue;
+                    sums.Add(x.Values[i], m[0].Values[i], m[1].Values[i], m[2].Values[i], v);
                 }
-                double vx = n > 1 ? sxx - sx * sx / n : 0, vy = n > 1 ? syy - sy * sy / n : 0;
-                bool moves = n > 10 && vx > m_Options.FlatThreshold * m_Options.FlatThreshold * n &&
-                             vy > m_Options.FlatThreshold * m_Options.FlatThreshold * n;
-                correlations[d] = moves ? (sxy - sx * sy / n) / Math.Sqrt(vx * vy) : double.NaN;
-                // Mean square of (u - mean u) - (v - mean v).
-                double ms = n > 1 ? (vx + vy - 2 * (sxy - sx * sy / n)) / n : double.NaN;
-                residuals[d] = moves ? Math.Sqrt(Math.Max(0, ms)) : double.NaN;
+                explained[d] = sums.Explained(m_Options.FlatThreshold, out double rms);
+                residuals[d] = double.IsNaN(explained[d]) ? double.NaN : rms;
             }
         }
     }

@@ -1,6 +1,7 @@
 namespace TemporalIK.Tools.Alignment
 {
-    /// <summary>A stretch without samples whose times show it (the clock went on): nothing to align, lost tracking.</summary>
+    /// <summary>A stretch without samples whose times show it (the clock went on): nothing to align, lost
+    /// tracking.</summary>
     public sealed class RecordingGap
     {
         /// <summary>Time of the last sample before the gap, seconds (the recording's clock).</summary>

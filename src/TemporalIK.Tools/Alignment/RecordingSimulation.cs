@@ -5,7 +5,8 @@ using TemporalIK.Core.Tracking;
 namespace TemporalIK.Tools.Alignment
 {
     /// <summary>
-    /// How <see cref="RecordingSimulator"/> makes a tracker recording from a take: when it starts, its own clock (start,
+    /// How <see cref="RecordingSimulator"/> makes a tracker recording from a take: when it starts, its own clock
+    /// (start,
     /// drift, stretches it drops), its sample rate, the devices' offsets on their joints, the tracking space's place
     /// on the mocap floor, and device noise.
     /// </summary>

@@ -60,7 +60,8 @@ namespace TemporalIK.Tools.Alignment
                     var pose = s.Offsets[device].Apply(global[index[d]], globalRotations[index[d]]);
                     var noise = new Vector3((float)Gaussian(random), (float)Gaussian(random), (float)Gaussian(random));
                     pose.Position = Vector3.Transform(pose.Position, space) + move + noise * (float)s.PositionNoise;
-                    pose.Rotation = Quaternion.Normalize(space * pose.Rotation * Jitter(random, s.RotationNoiseDegrees));
+                    pose.Rotation =
+                        Quaternion.Normalize(space * pose.Rotation * Jitter(random, s.RotationNoiseDegrees));
                     frame[device] = pose;
                 }
                 recording.Frames.Add(frame);

@@ -72,7 +72,8 @@ namespace TemporalIK.Tools.Alignment
             return new UniformTrack(start, rate, v, ok);
         }
 
-        /// <summary>The track at any time, linear between grid samples; false outside it or next to an invalid one.</summary>
+        /// <summary>The track at any time, linear between grid samples; false outside it or next to an invalid
+        /// one.</summary>
         public bool TryAt(double time, out double value)
         {
             double u = (time - Start) * Rate;

@@ -18,7 +18,8 @@ namespace TemporalIK.Tests.Tools.Alignment
         /// <summary>The longest take of cmu-train (subject 01, 43 s at 120 Hz).</summary>
         public const string RealTake = "cmu-train/01_06.bvh";
 
-        /// <summary>The procedural take as a BVH document (centimetres, right-handed, read back as the ACCAD rig).</summary>
+        /// <summary>The procedural take as a BVH document (centimetres, right-handed, read back as the ACCAD
+        /// rig).</summary>
         public static BvhDocument ProceduralDocument(double seconds = 90, double frameRate = 120, int seed = 1)
         {
             var motion = ProceduralMotion(seconds, frameRate, seed);

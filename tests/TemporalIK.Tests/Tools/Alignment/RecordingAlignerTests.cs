@@ -10,7 +10,8 @@ namespace TemporalIK.Tests.Tools.Alignment
 {
     /// <summary>
     /// <see cref="RecordingAligner"/> on recordings synthesised from a take with a known clock: the offset found within
-    /// 2 ms, a 200 ppm drift within 20 ppm, a dropped second located, at 90 Hz against a 120 Hz take, with device noise;
+    /// 2 ms, a 200 ppm drift within 20 ppm, a dropped second located, at 90 Hz against a 120 Hz take, with device
+    /// noise;
     /// and bad pairs refused with what is wrong. Procedural takes always, the real take when ../shared/data is here.
     /// </summary>
     public class RecordingAlignerTests
@@ -48,7 +49,8 @@ namespace TemporalIK.Tests.Tools.Alignment
                 $"{result.Clock.RecordingClockPpm:0.0} ppm (planted {simulation.ClockPpm}), " +
                 $"{result.Drops.Count} drop(s), chunks used {result.Chunks.Count(c => c.Used)}/{result.Chunks.Count}");
             foreach (var d in result.Drops)
-                TestContext.Out.WriteLine($"  drop of {d.Seconds:0.0000} s at recording time {d.RecordingTime:0.000} s");
+                TestContext.Out.WriteLine(
+                    $"  drop of {d.Seconds:0.0000} s at recording time {d.RecordingTime:0.000} s");
             return result;
         }
 
@@ -65,7 +67,7 @@ namespace TemporalIK.Tests.Tools.Alignment
             Assert.That(Math.Abs(result.Clock.RecordingClockPpm), Is.LessThan(20));
             Assert.That(result.Drops, Is.Empty);
             Assert.That(result.Chunks.All(c => c.Used), Is.True);
-            Assert.That(result.FitCorrelations.All(r => r > 0.9), Is.True);
+            Assert.That(result.FitExplained.All(r => r > 0.99), Is.True);
         }
 
         [Test]
@@ -127,7 +129,8 @@ namespace TemporalIK.Tests.Tools.Alignment
             Assert.That(Math.Abs(result.Offset - Planted(simulation)) * 1000, Is.LessThan(2));
             Assert.That(result.Drops, Has.Count.EqualTo(1));
             double expected = simulation.ClockStart + 21.7 * (1 + 200e-6);
-            TestContext.Out.WriteLine($"  located {(result.Drops[0].RecordingTime - expected) * 1000:0} ms from the truth");
+            TestContext.Out.WriteLine(
+                $"  located {(result.Drops[0].RecordingTime - expected) * 1000:0} ms from the truth");
             Assert.That(Math.Abs(result.Drops[0].RecordingTime - expected), Is.LessThan(5), "within one chunk");
             Assert.That(result.Drops[0].Seconds, Is.EqualTo(1.0).Within(0.002));
         }

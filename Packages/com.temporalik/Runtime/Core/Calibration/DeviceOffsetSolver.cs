@@ -26,7 +26,8 @@ namespace TemporalIK.Core.Calibration
 
         readonly List<Sample>[] m_Samples = { new List<Sample>(), new List<Sample>(), new List<Sample>() };
 
-        /// <summary>A solver; with <paramref name="sameSpace"/> the joints are taken to be in the tracking space.</summary>
+        /// <summary>A solver; with <paramref name="sameSpace"/> the joints are taken to be in the tracking
+        /// space.</summary>
         public DeviceOffsetSolver(bool sameSpace = false)
         {
             SameSpace = sameSpace;
@@ -95,7 +96,8 @@ namespace TemporalIK.Core.Calibration
             return new DeviceOffsetSolution(fits, Q.Yaw(yaw).ToQuaternion(), translation.ToVector3(), !SameSpace);
         }
 
-        // ---- rotation ------------------------------------------------------------------------------------------------
+        // ---- rotation
+        // ------------------------------------------------------------------------------------------------
 
         // The space turn: the best of a 1-degree grid, refined.
         double BestYaw(bool[][] used)
@@ -350,7 +352,8 @@ namespace TemporalIK.Core.Calibration
             !float.IsNaN(v.X) && !float.IsInfinity(v.X) && !float.IsNaN(v.Y) && !float.IsInfinity(v.Y)
             && !float.IsNaN(v.Z) && !float.IsInfinity(v.Z);
 
-        // ---- double-precision maths ----------------------------------------------------------------------------------
+        // ---- double-precision maths
+        // ----------------------------------------------------------------------------------
 
         readonly struct Sample
         {

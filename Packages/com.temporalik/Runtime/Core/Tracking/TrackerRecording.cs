@@ -62,7 +62,8 @@ namespace TemporalIK.Core.Tracking
         /// <summary>Time from the first to the last sample.</summary>
         public double Duration => Frames.Count < 2 ? 0 : Frames[Frames.Count - 1].Time - Frames[0].Time;
 
-        /// <summary>The header block of the file (take, rates, devices, calibration), or null when it has none.</summary>
+        /// <summary>The header block of the file (take, rates, devices, calibration), or null when it has
+        /// none.</summary>
         public TrackerRecordingHeader Header { get; set; }
 
         /// <summary>How many rows the reader dropped because the next row had the same time (see remarks).</summary>

@@ -34,7 +34,8 @@ namespace TemporalIK.Core.Tracking
             "take", "startedAt", "displayRate", "modelRate", "devices", "calibration",
         };
 
-        /// <summary>A free-form label of the take (what was recorded, by whom, which mocap take goes with it).</summary>
+        /// <summary>A free-form label of the take (what was recorded, by whom, which mocap take goes with
+        /// it).</summary>
         public string Take { get; set; } = "";
 
         /// <summary>When recording started (UTC, ISO 8601), or empty.</summary>
@@ -85,7 +86,8 @@ namespace TemporalIK.Core.Tracking
             return copy;
         }
 
-        /// <summary>The JSON object of the header block (members in the documented order, unknown ones left out).</summary>
+        /// <summary>The JSON object of the header block (members in the documented order, unknown ones left
+        /// out).</summary>
         public JsonValue ToJson()
         {
             var json = JsonValue.NewObject();
@@ -185,7 +187,8 @@ namespace TemporalIK.Core.Tracking
                 throw new TrackerRecordingException("expected the header's JSON object on the '#' lines after " +
                                                     "this one, found none", source, first.Key);
 
-            // The JSON text keeps the file's lines and columns ('#' becomes a space), so its errors point into the file.
+            // The JSON text keeps the file's lines and columns ('#' becomes a space), so its errors point into the
+            // file.
             var text = new StringBuilder();
             int line = 1;
             for (int i = 1; i < lines.Count; i++)
