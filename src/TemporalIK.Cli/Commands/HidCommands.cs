@@ -131,20 +131,23 @@ namespace TemporalIK.Cli.Commands
                 Description = "Seconds to record (default: until Ctrl+C).",
             };
             var json = new Option<bool>("--json") { Description = "Print a JSON summary, not the progress lines." };
+            var header = new RecordingHeaderOptions();
             var command = new Command("record",
                 "Record a HID tracker into a tracker recording (CSV), printing reports per second and dropped " +
                 "reports each second.")
             {
                 device, layout, output, duration, json,
             };
+            header.AddTo(command);
             command.SetAction(parse =>
             {
                 var reportLayout = HidReportLayout.Read(parse.GetValue(layout).FullName);
                 double? seconds = CheckDuration(parse.GetValue(duration));
+                var recordingHeader = header.Read(parse, reportLayout.Name);
                 using var reader = StartReader(reportLayout, parse.GetValue(device));
                 using var cancel = CancelOnCtrlC();
                 return Record(reader, parse.GetValue(output).FullName, seconds, parse.InvocationConfiguration.Output,
-                    parse.InvocationConfiguration.Error, parse.GetValue(json), cancel.Token);
+                    parse.InvocationConfiguration.Error, parse.GetValue(json), cancel.Token, recordingHeader);
             });
             return command;
         }
@@ -244,12 +247,14 @@ namespace TemporalIK.Cli.Commands
         /// <summary>
         /// Records what <paramref name="reader"/> (started) delivers into <paramref name="outputPath"/> (tracker CSV),
         /// printing a progress line each second, or a JSON summary at the end. Returns the exit code: 2 (the reason on
-        /// <paramref name="errors"/>) when the reader failed or delivered nothing.
+        /// <paramref name="errors"/>) when the reader failed or delivered nothing. The file carries
+        /// <paramref name="header"/> (null: none), written by the one writer the Unity recorder uses too.
         /// </summary>
         public static int Record(HidTrackerReader reader, string outputPath, double? seconds, TextWriter output,
-            TextWriter errors, bool json, CancellationToken cancel)
+            TextWriter errors, bool json, CancellationToken cancel, TrackerRecordingHeader header = null)
         {
-            var samples = new List<TrackerFrame>();
+            var samples = new TrackerRecordingBuilder { Header = header };
+            samples.Begin(1024);
             long lastReports = 0;
             double lastElapsed = 0;
             Pump(reader, seconds, cancel, s => samples.Add(s), (elapsed, end) =>
@@ -271,19 +276,19 @@ namespace TemporalIK.Cli.Commands
                                  (reader.LastError ?? "no report arrived"));
                 return 2;
             }
-            var recording = new TrackerRecording(samples);
+            var recording = samples.End();
             recording.Write(outputPath);
             if (json)
                 output.WriteLine(new JsonObject
                 {
                     ["device"] = reader.SourceName, ["layout"] = reader.Layout.Name, ["output"] = outputPath,
-                    ["samples"] = samples.Count, ["duration"] = recording.Duration, ["reports"] = reader.Reports,
+                    ["samples"] = recording.Count, ["duration"] = recording.Duration, ["reports"] = reader.Reports,
                     ["shortReports"] = reader.ShortReports, ["otherReports"] = reader.OtherReports,
                     ["malformedReports"] = reader.MalformedReports, ["droppedSamples"] = reader.DroppedSamples,
                     ["losses"] = reader.Losses, ["state"] = reader.State.ToString(),
                 }.ToJsonString());
             else
-                output.WriteLine($"wrote {outputPath}: {samples.Count} samples over {recording.Duration:0.0} s " +
+                output.WriteLine($"wrote {outputPath}: {recording.Count} samples over {recording.Duration:0.0} s " +
                                  $"from {reader.Reports} reports, {reader.Skipped} dropped ({Dropped(reader)}), " +
                                  $"{reader.Losses} losses");
             return 0;
