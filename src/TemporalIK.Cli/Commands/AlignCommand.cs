@@ -51,8 +51,9 @@ namespace TemporalIK.Cli.Commands
                 var (rec, mocap, result) = Run(recordingPath, takePath, options.Read(parse));
                 AlignedPair.Write(rec, mocap, result, outRecording, outTake);
                 var report = result.ToJson();
-                report.Set("outputs", Core.Serialization.JsonValue.NewObject().Set("recording", outRecording)
-                    .Set("take", outTake).Set("alignment", Path.Combine(folder, "alignment.json")));
+                // Names relative to the folder, so the folder can move (dataset build --pair FOLDER reads them).
+                report.Set("outputs", Core.Serialization.JsonValue.NewObject()
+                    .Set("recording", Path.GetFileName(outRecording)).Set("take", Path.GetFileName(outTake)));
                 report.WriteFile(Path.Combine(folder, "alignment.json"));
                 var text = parse.InvocationConfiguration.Output;
                 if (parse.GetValue(json)) text.WriteLine(report.ToJson(true));

@@ -38,7 +38,7 @@ namespace TemporalIK.Cli.Commands
             var inputs = new Argument<string[]>("inputs")
             {
                 Description = "Mocap folders (.bvh and .amc with its .asf beside it; searched recursively) or files",
-                Arity = ArgumentArity.OneOrMore,
+                Arity = ArgumentArity.ZeroOrMore,
             };
             var output = new Option<string>("--output", "-o")
             {
@@ -111,6 +111,11 @@ namespace TemporalIK.Cli.Commands
                 Description = "Fail (write nothing) if any file cannot be used",
             };
             var json = new Option<bool>("--json") { Description = "Print the summary as JSON instead of tables" };
+            var pairs = new Option<string[]>("--pair")
+            {
+                Description = "An aligned pair REC.csv=TAKE.bvh, or the folder 'temporalik align' wrote: inputs from " +
+                    "the recorded devices, targets from the take (repeatable; no augmentation of pairs)",
+            };
 
             var cmd = new Command("build",
                 "Synthesise trackers from BVH motion, encode features and targets, write .npy arrays and " +
@@ -119,13 +124,13 @@ namespace TemporalIK.Cli.Commands
             foreach (
                 var o in new Option[]
                 { output, fps, mirror, yawCopies, seed, features, offsets, scale, speed, dropouts, boneScale, minFrames,
-                    jobs, strict, json })
+                    jobs, strict, json, pairs })
                 cmd.Options.Add(o);
             cmd.SetAction(parse =>
             {
                 var options = new DatasetOptions
                 {
-                    Inputs = parse.GetValue(inputs),
+                    Inputs = parse.GetValue(inputs) ?? Array.Empty<string>(),
                     Output = parse.GetValue(output),
                     FrameRate = parse.GetValue(fps),
                     Mirror = parse.GetValue(mirror),
@@ -141,6 +146,10 @@ namespace TemporalIK.Cli.Commands
                 };
                 try
                 {
+                    options.Pairs = (parse.GetValue(pairs) ?? Array.Empty<string>()).Select(RecordingPair.Parse)
+                        .ToList();
+                    if (options.Inputs.Count == 0 && options.Pairs.Count == 0)
+                        throw new ArgumentException("give mocap folders or files, --pair REC.csv=TAKE.bvh, or both");
                     (options.ScaleMin, options.ScaleMax) = ParseRange("--scale", parse.GetValue(scale), "0.85:1.15");
                     (options.SpeedMin, options.SpeedMax) = ParseRange("--speed", parse.GetValue(speed), "0.8:1.25");
                     var offsetsPath = parse.GetValue(offsets);
@@ -159,7 +168,7 @@ namespace TemporalIK.Cli.Commands
         static int Run(DatasetOptions options, bool json)
         {
             var builder = new DatasetBuilder(options);
-            int total = DatasetBuilder.FindSources(options.Inputs).Count;
+            int total = DatasetBuilder.FindSources(options.Inputs).Count + options.Pairs.Count;
             DatasetBuilder.Result result = null;
             if (json || Console.IsOutputRedirected)
             {

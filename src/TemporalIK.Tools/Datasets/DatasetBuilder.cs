@@ -80,12 +80,19 @@ namespace TemporalIK.Tools.Datasets
         /// </summary>
         public readonly struct SourceFile
         {
-            /// <summary>The file at <paramref name="path"/>, listed as <paramref name="name"/>.</summary>
-            public SourceFile(string path, string name)
+            /// <summary>
+            /// The file at <paramref name="path"/>, listed as <paramref name="name"/>; with
+            /// <paramref name="recording"/>, an aligned pair whose inputs come from that recording.
+            /// </summary>
+            public SourceFile(string path, string name, string recording = null)
             {
                 Path = path;
                 Name = name;
+                Recording = recording;
             }
+
+            /// <summary>The aligned recording the inputs come from (<see cref="AlignedPairs"/>), or null: FK.</summary>
+            public string Recording { get; }
 
             /// <summary>Full path of the file.</summary>
             public string Path { get; }
@@ -252,6 +259,9 @@ namespace TemporalIK.Tools.Datasets
         {
             var clock = Stopwatch.StartNew();
             var sources = FindSources(m_Options.Inputs);
+            sources.AddRange(AlignedPairs.Sources(m_Options.Pairs));
+            var twice = sources.GroupBy(f => f.Name, StringComparer.Ordinal).FirstOrDefault(g => g.Count() > 1);
+            if (twice != null) throw new ArgumentException($"two sources are both named '{twice.Key}'; give each once");
             var results = new FileResult[sources.Count];
             var parallel = new ParallelOptions { MaxDegreeOfParallelism = Math.Max(1, m_Options.Jobs) };
             int done = 0;
@@ -335,7 +345,14 @@ namespace TemporalIK.Tools.Datasets
                         $"the root jumps at {jump.Speed:0.0} m/s and does not come back", "split the take there"));
                 }
             }
-            LiftAboveFloor(motion, result, fileFrame);
+            // A pair's devices were worn on this floor: lifting the take alone would part it from them.
+            if (file.Recording == null) LiftAboveFloor(motion, result, fileFrame);
+            AlignedPairs.Loaded pair = null;
+            if (file.Recording != null && (pair = AlignedPairs.Load(file, motion, fileFrame, out var why)) == null)
+            {
+                Reject(result, why);
+                return result;
+            }
 
             var random = new Random(SeedFor(file.Name));
             var set = FeatureSetFactory.Create(m_Options.Features);
@@ -362,7 +379,7 @@ namespace TemporalIK.Tools.Datasets
                     continue;
                 }
                 AddVariants(result, piece, resampled, rig.Name, segment++, start + fileFrame, cut + fileFrame,
-                    random, set, synthesizer, pose);
+                    random, set, synthesizer, pose, pair);
             }
             if (result.Sequences.Count == 0)
             {
@@ -418,10 +435,10 @@ namespace TemporalIK.Tools.Datasets
         // source: the piece at its own rate; motion: the same at the model's rate (copy 0 and every copy at speed 1).
         void AddVariants(FileResult result, SkeletalMotion source, SkeletalMotion motion, string rig, int segment,
             int sourceStart, int sourceEnd, Random random, IFeatureSet set, TrackerSynthesizer synthesizer,
-            CanonicalPose pose)
+            CanonicalPose pose, AlignedPairs.Loaded pair = null)
         {
             var factors = new float[CanonicalSkeleton.JointCount];
-            for (int copy = 0; copy <= m_Options.YawCopies; copy++)
+            for (int copy = 0; copy <= (pair == null ? m_Options.YawCopies : 0); copy++)
             {
                 var variant = motion;
                 double yaw = 0;
@@ -457,8 +474,8 @@ namespace TemporalIK.Tools.Datasets
                     : null;
                 var name = result.File.Name;
                 result.Sequences.Add(Encode(variant, name, rig, segment, sourceStart, sourceEnd, false,
-                    yaw, scale, speed, losses, set, synthesizer, pose));
-                if (m_Options.Mirror)
+                    yaw, scale, speed, losses, set, synthesizer, pose, pair));
+                if (m_Options.Mirror && pair == null)
                 {
                     result.Sequences.Add(Encode(MotionEdits.Mirror(variant), name, rig, segment, sourceStart, sourceEnd,
                         true, yaw, scale, speed, TrackingLosses.Mirror(losses), set, synthesizer, pose));
@@ -479,7 +496,7 @@ namespace TemporalIK.Tools.Datasets
 
         Sequence Encode(SkeletalMotion motion, string source, string rig, int segment, int sourceStart, int sourceEnd,
             bool mirrored, double yaw, float scale, float speed, byte[] losses, IFeatureSet set,
-            TrackerSynthesizer synthesizer, CanonicalPose pose)
+            TrackerSynthesizer synthesizer, CanonicalPose pose, AlignedPairs.Loaded pair = null)
         {
             int frames = motion.FrameCount, inputs = set.InputSize, outputs = set.OutputSize;
             var sequence = new Sequence
@@ -499,7 +516,9 @@ namespace TemporalIK.Tools.Datasets
                 Inputs = new float[frames * inputs],
                 Targets = new float[frames * outputs],
             };
-            EncodeMotion(motion, set, synthesizer, pose, sequence.Inputs, sequence.Targets, losses);
+            if (pair != null)
+                sequence.BodySize = pair.Encode(motion, sourceStart, set, pose, sequence.Inputs, sequence.Targets);
+            else EncodeMotion(motion, set, synthesizer, pose, sequence.Inputs, sequence.Targets, losses);
             return sequence;
         }
 
@@ -629,7 +648,10 @@ namespace TemporalIK.Tools.Datasets
                 .Set("features", m_Layout.Describe())
                 .Set("skeleton", ReferenceSkeleton.ToJson(reference, meanBodySize))
                 .Set("trackers", JsonValue.NewObject()
-                    .Set("synthesis", "forward kinematics of Head, LeftHand and RightHand, moved by the device offsets")
+                    .Set("synthesis",
+                        "forward kinematics of Head, LeftHand and RightHand, moved by the device offsets" +
+                        (m_Options.Pairs.Count > 0 ? "; aligned pairs (sources REC=TAKE): the recorded devices, " +
+                            "through the TrackerInputGuard, the header calibration's offsets taken off" : ""))
                     .Set("deviceOffsets", m_Options.DeviceOffsets.ToJson()))
                 .Set("augmentation", JsonValue.NewObject()
                     .Set("mirror", m_Options.Mirror)

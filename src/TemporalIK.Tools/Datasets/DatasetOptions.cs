@@ -12,6 +12,11 @@ namespace TemporalIK.Tools.Datasets
         /// <see cref="TemporalIK.Core.Acclaim.MocapFiles"/>).</summary>
         public IReadOnlyList<string> Inputs { get; set; } = Array.Empty<string>();
 
+        /// <summary>
+        /// Aligned (recording, take) pairs whose inputs come from the recorded devices (<see cref="AlignedPairs"/>).
+        /// </summary>
+        public IReadOnlyList<RecordingPair> Pairs { get; set; } = Array.Empty<RecordingPair>();
+
         /// <summary>Output folder for x.npy, y.npy and dataset.json.</summary>
         public string Output { get; set; }
 

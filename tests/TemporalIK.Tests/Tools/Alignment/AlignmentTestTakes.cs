@@ -89,7 +89,19 @@ namespace TemporalIK.Tests.Tools.Alignment
                 positions[f * n] = skeleton.RestOffsets[0] + new Vector3((float)(1.2 * Math.Sin(0.11 * t)),
                     (float)(-0.28 * Math.Min(1, crouch)), (float)(0.9 * Math.Sin(0.07 * t + 1)));
             }
-            return new SkeletalMotion(skeleton, frameRate, frames, positions, rotations);
+            // Stand on the floor: no foot joint below y = 0 (a data set would lift the take otherwise).
+            var motion = new SkeletalMotion(skeleton, frameRate, frames, positions, rotations);
+            var global = new Vector3[n];
+            var globalRotations = new Quaternion[n];
+            float lowest = float.MaxValue;
+            for (int f = 0; f < frames; f++)
+            {
+                ForwardKinematics.Compute(motion, f, global, globalRotations);
+                foreach (int j in new[] { 15, 16, 19, 20 }) lowest = Math.Min(lowest, global[j].Y);
+            }
+            if (lowest < 0)
+                for (int f = 0; f < frames; f++) positions[f * n] += new Vector3(0, -lowest, 0);
+            return motion;
         }
     }
 }
