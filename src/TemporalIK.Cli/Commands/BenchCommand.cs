@@ -232,6 +232,7 @@ namespace TemporalIK.Cli.Commands
             public double PostSmoothingP50Us { get; set; }
             public double PostPinningP50Us { get; set; }
             public double PostGroundingP50Us { get; set; }
+            public double PostGroundingContactsP50Us { get; set; }
             public double EncodeP50Us { get; set; }
             public double DecodeP50Us { get; set; }
             public int OfflineTicks { get; set; }
@@ -487,7 +488,17 @@ namespace TemporalIK.Cli.Commands
             var pose = new CanonicalPose(predictor.Skeleton);
             float dt = (float)predictor.TickPeriod;
 
-            (double p50, double p99, double bytes) Measure(PoseProcessorSettings settings)
+            // A model's foot contacts for pose k: the feet planted in turn, one step per half second.
+            FootContacts Contacts(int k)
+            {
+                float left = MathF.Sin(2 * MathF.PI * k * dt) > 0 ? 0.9f : 0.1f;
+                return new FootContacts
+                {
+                    LeftHeel = left, LeftToe = left, RightHeel = 1 - left, RightToe = 1 - left, Known = true,
+                };
+            }
+
+            (double p50, double p99, double bytes) Measure(PoseProcessorSettings settings, bool contacts = false)
             {
                 var processor = new PoseProcessor(settings);
                 var ticks = new long[frames];
@@ -498,7 +509,8 @@ namespace TemporalIK.Cli.Commands
                     Array.Copy(rotations, k * n, pose.LocalRotations, 0, n);
                     pose.ComputeGlobals();
                     long t0 = Stopwatch.GetTimestamp();
-                    processor.Process(pose, samples[k], i == 0 ? 0 : dt);
+                    var footContacts = contacts ? Contacts(k) : default;
+                    processor.Process(pose, samples[k], i == 0 ? 0 : dt, footContacts);
                     ticks[i] = Stopwatch.GetTimestamp() - t0;
                 }
                 for (int i = 0; i < Math.Min(frames, 2000); i++) Frame(i);
@@ -519,6 +531,7 @@ namespace TemporalIK.Cli.Commands
             only = PoseProcessorSettings.None;
             only.Grounding = true;
             result.PostGroundingP50Us = Measure(only).p50;
+            result.PostGroundingContactsP50Us = Measure(only, contacts: true).p50;
         }
 
         // The feature set alone, for the breakdown: encoding a tick, and decoding an output vector (with FK).
@@ -625,6 +638,8 @@ namespace TemporalIK.Cli.Commands
                 $"{r.PostP50Us:F2} / {r.PostP99Us:F2} µs, {r.PostBytesPerFrame:G3} bytes", "≤ 20 µs, 0 bytes");
             table.AddRow("  of which alone: smoothing / head + hand pins / grounding (p50)",
                 $"{r.PostSmoothingP50Us:F2} / {r.PostPinningP50Us:F2} / {r.PostGroundingP50Us:F2} µs", "");
+            table.AddRow("  grounding alone with a model's foot contacts (p50)", $"{r.PostGroundingContactsP50Us:F2} µs",
+                "");
             table.AddRow($"bytes allocated per full frame ({r.Steps:N0} steps)", $"{r.FrameBytesPerStep:G3}", "0");
             table.AddRow($"offline model only, {r.OfflineTicks:N0} ticks (LstmSession.RunSequence)",
                 $"{r.OfflineFramesPerSecond:N0} frames/s ({r.OfflineSeconds:F2} s); {r.OfflineFramesPerCpuSecond:N0} " +

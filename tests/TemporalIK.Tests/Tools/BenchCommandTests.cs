@@ -27,6 +27,7 @@ namespace TemporalIK.Tests.Tools
             Assert.That(r.FeatureSet, Is.EqualTo("head-aligned"));
             Assert.That(r.PostP50Us, Is.GreaterThan(0));
             Assert.That(r.PostBytesPerFrame, Is.EqualTo(0), "post-processing allocates nothing per pose");
+            Assert.That(r.PostGroundingContactsP50Us, Is.GreaterThan(0), "grounding with a model's contacts");
         }
     }
 }

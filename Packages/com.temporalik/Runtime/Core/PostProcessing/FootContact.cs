@@ -25,5 +25,28 @@ namespace TemporalIK.Core.PostProcessing
 
         /// <summary>Whether <see cref="PreviousAnkle"/> holds a pose.</summary>
         public bool HasPrevious;
+
+        /// <summary>
+        /// With a model's contacts: whether the heel (ankle) is planted by the contact probability's hysteresis.
+        /// </summary>
+        public bool HeelDown;
+
+        /// <summary>With a model's contacts: whether the toe is planted by the contact probability's hysteresis.</summary>
+        public bool ToeDown;
+
+        /// <summary>
+        /// With a model's contacts: whether the lock holds the toe (<see cref="ToeLock"/>; the heel has lifted and the
+        /// foot rolls over its toe) instead of the ankle (<see cref="Lock"/>).
+        /// </summary>
+        public bool OnToe;
+
+        /// <summary>Where the toe is locked (world) while <see cref="OnToe"/>.</summary>
+        public Vector3 ToeLock;
+
+        /// <summary>
+        /// With a model's contacts: the lock broke because the leg could not reach it; no new lock until the contact
+        /// ends or the release has eased out.
+        /// </summary>
+        public bool OutOfReach;
     }
 }

@@ -13,7 +13,8 @@ namespace TemporalIK.Core.PostProcessing
     /// <see cref="Settings"/>, and <see cref="PoseProcessorSettings.Weight"/> blends the result over the input.
     /// </summary>
     /// <remarks>
-    /// Call <see cref="Process"/> once per shown pose, in time order, with the joint poses the devices give (after the
+    /// Call <see cref="Process(CanonicalPose, in TrackerFrame, float)"/> (or its overload with the model's foot
+    /// contacts) once per shown pose, in time order, with the joint poses the devices give (after the
     /// calibration's offsets: <c>calibration.Apply(devices, out joints)</c>), on the skeleton the pose will be shown on
     /// (an avatar's proportions make the pins exact there). A device that is not tracked, or not finite, fades out of
     /// the pinning over <see cref="PoseProcessorSettings.TrackingFadeSeconds"/> and its last good pose is used
@@ -85,6 +86,12 @@ namespace TemporalIK.Core.PostProcessing
         public FootContact RightFoot => m_Grounding.Right;
 
         /// <summary>
+        /// How far the last pose was lowered (metres, at most <see cref="PoseProcessorSettings.MaxHipDrop"/>) so that
+        /// the legs reach feet locked by a model's contacts; the head is that much below the headset meanwhile.
+        /// </summary>
+        public float HipDrop => m_Grounding.HipDrop;
+
+        /// <summary>
         /// Whether the last pose put the device's joint on it (false when its pin was off, fading, or out of reach).
         /// </summary>
         public bool Reached(TrackerDevice device) => m_Reached[(int)device];
@@ -118,7 +125,19 @@ namespace TemporalIK.Core.PostProcessing
         /// <param name="joints">Head, LeftHand and RightHand joint poses from the devices (calibration applied),
         /// runtime space.</param>
         /// <param name="deltaTime">Seconds since the previous call.</param>
-        public void Process(CanonicalPose pose, in TrackerFrame joints, float deltaTime)
+        public void Process(CanonicalPose pose, in TrackerFrame joints, float deltaTime) =>
+            Process(pose, joints, deltaTime, default);
+
+        /// <summary>
+        /// <see cref="Process(CanonicalPose, in TrackerFrame, float)"/> with the network's foot contact probabilities
+        /// for this pose: when <see cref="FootContacts.Known"/>, they decide when the grounding stage locks a foot
+        /// (<see cref="PoseProcessorSettings.ContactProbability"/>) instead of the foot's height and speed.
+        /// </summary>
+        /// <param name="pose">The network's pose (globals current); on return the processed pose.</param>
+        /// <param name="joints">Head, LeftHand and RightHand joint poses from the devices (calibration applied).</param>
+        /// <param name="deltaTime">Seconds since the previous call.</param>
+        /// <param name="contacts">The model's contacts for this pose (default: none known).</param>
+        public void Process(CanonicalPose pose, in TrackerFrame joints, float deltaTime, in FootContacts contacts)
         {
             if (pose == null) throw new ArgumentNullException(nameof(pose));
             var s = m_Settings;
@@ -156,7 +175,11 @@ namespace TemporalIK.Core.PostProcessing
                 }
             }
             // Upper body only: the legs are the app's, left as they came, hanging from wherever the hips went.
-            if (s.Grounding && !upperBody) m_Grounding.Apply(pose, s, first ? 0 : deltaTime);
+            if (s.Grounding && !upperBody)
+            {
+                m_Grounding.Apply(pose, s, first ? 0 : deltaTime, contacts);
+                if (m_Grounding.HipDrop > 0) Repin(pose, s);
+            }
 
             if (weight < 1)
             {
@@ -174,6 +197,22 @@ namespace TemporalIK.Core.PostProcessing
                 Array.Copy(m_InputRotations, local, k_Joints);
                 pose.ComputeGlobals();
                 Reset();
+            }
+        }
+
+        // After the grounding lowered the body: the hands back onto their controllers (the shoulders already turned);
+        // the head stays lowered.
+        void Repin(CanonicalPose pose, in PoseProcessorSettings s)
+        {
+            m_Reached[0] = false;
+            if (!s.PinHands) return;
+            for (int d = 1; d < 3; d++)
+            {
+                if (!m_HasTarget[d]) continue;
+                float w = s.PinWeight * m_PinWeights[d];
+                int arm = d == 1 ? CanonicalSkeleton.LeftArm : CanonicalSkeleton.RightArm;
+                m_Reached[d] = HandPinning.Apply(pose, arm, m_TargetPositions[d], m_TargetRotations[d], w,
+                    0, s.ArmSoftness) && w >= 1;
             }
         }
 

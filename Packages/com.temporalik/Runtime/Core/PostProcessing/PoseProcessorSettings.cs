@@ -112,6 +112,29 @@ namespace TemporalIK.Core.PostProcessing
         public float ReleaseSeconds;
 
         /// <summary>
+        /// Grounding: feet are locked while in contact (default). Off: the stage only keeps feet above the floor.
+        /// </summary>
+        public bool FootLocking;
+
+        /// <summary>
+        /// Grounding, with a model that outputs foot contacts: a heel or toe touches down when its probability rises
+        /// above this (0 to 1), instead of by <see cref="ContactHeight"/> and <see cref="ContactSpeed"/>.
+        /// </summary>
+        public float ContactProbability;
+
+        /// <summary>
+        /// Grounding, with a model's contacts: a planted heel or toe lifts when its probability falls below this
+        /// (hysteresis, at most <see cref="ContactProbability"/>).
+        /// </summary>
+        public float ReleaseProbability;
+
+        /// <summary>
+        /// Grounding, with a model's contacts: how far the whole body may lower (eased) so that a leg reaches its
+        /// locked foot, metres; a lock that needs more breaks and releases.
+        /// </summary>
+        public float MaxHipDrop;
+
+        /// <summary>
         /// The defaults: every stage on, whole body, parameters measured on the validation mocap (post-processing.md).
         /// </summary>
         public static PoseProcessorSettings Default => new PoseProcessorSettings
@@ -140,6 +163,10 @@ namespace TemporalIK.Core.PostProcessing
             MaxLockDistance = 0.25f,
             TouchDownSeconds = 0.06f,
             ReleaseSeconds = 0.2f,
+            FootLocking = true,
+            ContactProbability = 0.6f,
+            ReleaseProbability = 0.4f,
+            MaxHipDrop = 0.05f,
         };
 
         /// <summary>The defaults with every stage off (the chain passes poses through).</summary>
@@ -183,6 +210,13 @@ namespace TemporalIK.Core.PostProcessing
             Positive(MaxLockDistance, nameof(MaxLockDistance));
             NotNegative(TouchDownSeconds, nameof(TouchDownSeconds));
             NotNegative(ReleaseSeconds, nameof(ReleaseSeconds));
+            if (!(ContactProbability > 0 && ContactProbability < 1))
+                throw new ArgumentOutOfRangeException(nameof(ContactProbability), ContactProbability,
+                    "must be between 0 and 1 (exclusive)");
+            if (!(ReleaseProbability >= 0 && ReleaseProbability <= ContactProbability))
+                throw new ArgumentOutOfRangeException(nameof(ReleaseProbability), ReleaseProbability,
+                    $"must be between 0 and ContactProbability ({ContactProbability})");
+            NotNegative(MaxHipDrop, nameof(MaxHipDrop));
             if (BodyMode != BodyMode.FullBody && BodyMode != BodyMode.UpperBody)
                 throw new ArgumentOutOfRangeException(nameof(BodyMode), BodyMode, "must be FullBody or UpperBody");
         }
