@@ -189,6 +189,18 @@ namespace TemporalIK.Cli.Commands
                         $"{100 * s.PenetratingFrameFraction:F1} ({100 * s.PenetratingFrameFractionTruth:F1})");
                 }
                 AnsiConsole.Write(ground);
+                var contacts = new Table().Title($"{g.Name}: foot contacts against the mocap's labels")
+                    .AddColumns("estimator", "precision", "recall", "contact s (count)",
+                        "skating in true contact cm/s (mocap)", "true contact %");
+                for (int e = 0; e < results.Estimators.Count; e++)
+                {
+                    var c = g.Contacts[e].Summarize();
+                    contacts.AddRow(results.Estimators[e], EvaluationReport.Opt(c.Precision, 3),
+                        EvaluationReport.Opt(c.Recall, 3),
+                        $"{EvaluationReport.Opt(c.MeanContactSeconds)} ({c.ContactCount})",
+                        $"{c.SkatingCmPerS:F1} ({c.SkatingTruthCmPerS:F1})", $"{100 * c.TrueContactFraction:F1}");
+                }
+                AnsiConsole.Write(contacts);
             }
         }
     }

@@ -24,10 +24,13 @@ namespace TemporalIK.Tools.Evaluation
 
         static string Pct(double fraction) => (100 * fraction).ToString("F1", CultureInfo.InvariantCulture);
 
+        /// <summary>A figure that may be undefined (an estimator without contacts): "–" then.</summary>
+        public static string Opt(double? v, int digits = 2) => v.HasValue ? F(v.Value, digits) : "–";
+
         /// <summary>
-        /// The report as Markdown: per folder and overall, the position, rotation, device and jitter figures and the
-        /// device, contact and floor figures of every estimator; then the first estimator per motion; then every
-        /// estimator per joint.
+        /// The report as Markdown: per folder and overall, the position, rotation, device and jitter figures, the
+        /// device, contact and floor figures, and the foot contact figures of every estimator; then the first estimator
+        /// per motion; then every estimator per joint.
         /// </summary>
         public static string Markdown(EvaluationResults results, string title)
         {
@@ -41,7 +44,12 @@ namespace TemporalIK.Tools.Evaluation
                 "joint (Foot, ToeBase) is in contact within " +
                 $"{PoseErrorAccumulator.ContactHeight * 100:0} cm of its standing height and slower than " +
                 $"{PoseErrorAccumulator.ContactSpeed:0.##} m/s; skating = the predicted joint's speed over " +
-                "the floor then; penetration = the deepest foot joint below its standing height.").AppendLine();
+                "the floor then; penetration = the deepest foot joint below its standing height. Third table: " +
+                "contacts against the mocap's labels (FootContactLabels: a foot joint near its local support and " +
+                "slow), per foot and frame (a foot is in contact when its heel or toe is): the model's contacts " +
+                $"(probability above {FootContactAccumulator.Threshold:0.#}) or, with grounding, its foot locks; " +
+                "contact s = their mean duration; skating = the predicted Foot and ToeBase joints' speed over the " +
+                "floor while their true joints are labelled in contact (the mocap's own in brackets).").AppendLine();
             foreach (var g in results.Folders.Append(results.Overall))
             {
                 sb.AppendLine($"## {g.Name} ({g.Accumulators[0].FrameCount} frames)").AppendLine();
@@ -75,6 +83,18 @@ namespace TemporalIK.Tools.Evaluation
                                   $"{Pct(s.PenetratingFrameFraction)} ({Pct(s.PenetratingFrameFractionTruth)}) |");
                 }
                 sb.AppendLine();
+                sb.AppendLine("| estimator | contact precision | contact recall | contact s (count) | " +
+                              "skating in true contact cm/s (mocap) | true contact % |");
+                sb.AppendLine("|---|---|---|---|---|---|");
+                for (int e = 0; e < results.Estimators.Count; e++)
+                {
+                    var c = g.Contacts[e].Summarize();
+                    sb.AppendLine($"| {results.Estimators[e]} | {Opt(c.Precision, 3)} | {Opt(c.Recall, 3)} | " +
+                                  $"{Opt(c.MeanContactSeconds)} ({c.ContactCount}) | " +
+                                  $"{F(c.SkatingCmPerS, 1)} ({F(c.SkatingTruthCmPerS, 1)}) | " +
+                                  $"{Pct(c.TrueContactFraction)} |");
+                }
+                sb.AppendLine();
             }
             sb.AppendLine($"## Per motion: {results.Estimators[0]}").AppendLine();
             sb.AppendLine("| folder | motion | frames | body size m | joints cm | lower body cm | hips cm | " +
@@ -106,8 +126,8 @@ namespace TemporalIK.Tools.Evaluation
         }
 
         /// <summary>
-        /// The report as JSON: frame rate, estimator names, a <see cref="Summary"/> per estimator for every folder and
-        /// overall ("all"), and per motion.
+        /// The report as JSON: frame rate, estimator names, a <see cref="Summary"/> per estimator (with its
+        /// <see cref="Contacts"/> as "contacts") for every folder and overall ("all"), and per motion.
         /// </summary>
         public static JsonObject Json(EvaluationResults results)
         {
@@ -118,26 +138,47 @@ namespace TemporalIK.Tools.Evaluation
             };
             var folders = new JsonObject();
             foreach (var g in results.Folders.Append(results.Overall))
-                folders[g.Name] = Estimators(results, g.Accumulators);
+                folders[g.Name] = Estimators(results, g.Accumulators, g.Contacts);
             root["folders"] = folders;
             var motions = new JsonArray();
             foreach (var m in results.Motions)
                 motions.Add(new JsonObject
                 {
                     ["folder"] = m.FolderName, ["motion"] = m.Name, ["frames"] = m.Frames, ["bodySize"] = m.BodySize,
-                    ["estimators"] = Estimators(results, m.Accumulators),
+                    ["estimators"] = Estimators(results, m.Accumulators, m.Contacts),
                 });
             root["motions"] = motions;
             return root;
         }
 
-        static JsonObject Estimators(EvaluationResults results, PoseErrorAccumulator[] accumulators)
+        static JsonObject Estimators(EvaluationResults results, PoseErrorAccumulator[] accumulators,
+            FootContactAccumulator[] contacts)
         {
             var o = new JsonObject();
             for (int e = 0; e < accumulators.Length; e++)
-                o[results.Estimators[e]] = Summary(accumulators[e].Summarize());
+            {
+                var summary = Summary(accumulators[e].Summarize());
+                summary["contacts"] = Contacts(contacts[e].Summarize());
+                o[results.Estimators[e]] = summary;
+            }
             return o;
         }
+
+        /// <summary>
+        /// One estimator's foot contact figures as JSON; those that need its contacts are null when it has none.
+        /// </summary>
+        public static JsonObject Contacts(FootContactSummary c) => new JsonObject
+        {
+            ["knownFrames"] = c.KnownFrameCount,
+            ["precision"] = c.Precision,
+            ["recall"] = c.Recall,
+            ["predictedContactFraction"] = c.PredictedContactFraction,
+            ["trueContactFraction"] = c.TrueContactFraction,
+            ["contactCount"] = c.ContactCount,
+            ["meanContactSeconds"] = c.MeanContactSeconds,
+            ["skatingInContactCmPerS"] = c.SkatingCmPerS,
+            ["skatingInContactTruthCmPerS"] = c.SkatingTruthCmPerS,
+        };
 
         /// <summary>One estimator's figures as JSON, per-joint figures keyed by canonical joint name.</summary>
         public static JsonObject Summary(EvaluationSummary s)

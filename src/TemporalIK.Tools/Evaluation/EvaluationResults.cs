@@ -5,7 +5,8 @@ namespace TemporalIK.Tools.Evaluation
 {
     /// <summary>
     /// Accumulated figures per estimator: over everything, per folder and per motion. Each group holds one
-    /// <see cref="PoseErrorAccumulator"/> per estimator, in the order of <see cref="Estimators"/>.
+    /// <see cref="PoseErrorAccumulator"/> and one <see cref="FootContactAccumulator"/> per estimator, in the order of
+    /// <see cref="Estimators"/>.
     /// </summary>
     public sealed class EvaluationResults
     {
@@ -68,6 +69,13 @@ namespace TemporalIK.Tools.Evaluation
             return a;
         }
 
+        FootContactAccumulator[] NewContactAccumulators()
+        {
+            var a = new FootContactAccumulator[Estimators.Count];
+            for (int i = 0; i < a.Length; i++) a[i] = new FootContactAccumulator(m_FrameRate);
+            return a;
+        }
+
         /// <summary>The figures of several motions together: a folder, or everything.</summary>
         public sealed class Group
         {
@@ -75,6 +83,7 @@ namespace TemporalIK.Tools.Evaluation
             {
                 Name = name;
                 Accumulators = owner.NewAccumulators();
+                Contacts = owner.NewContactAccumulators();
             }
 
             /// <summary>The folder's name, or "all".</summary>
@@ -82,6 +91,9 @@ namespace TemporalIK.Tools.Evaluation
 
             /// <summary>One accumulator per estimator.</summary>
             public PoseErrorAccumulator[] Accumulators { get; }
+
+            /// <summary>One foot contact accumulator per estimator.</summary>
+            public FootContactAccumulator[] Contacts { get; }
         }
 
         /// <summary>The figures of one motion.</summary>
@@ -94,6 +106,7 @@ namespace TemporalIK.Tools.Evaluation
                 Frames = frames;
                 BodySize = bodySize;
                 Accumulators = owner.NewAccumulators();
+                Contacts = owner.NewContactAccumulators();
             }
 
             /// <summary>Name of the folder the motion is in.</summary>
@@ -110,6 +123,9 @@ namespace TemporalIK.Tools.Evaluation
 
             /// <summary>One accumulator per estimator.</summary>
             public PoseErrorAccumulator[] Accumulators { get; }
+
+            /// <summary>One foot contact accumulator per estimator.</summary>
+            public FootContactAccumulator[] Contacts { get; }
         }
     }
 }

@@ -14,7 +14,9 @@ namespace TemporalIK.Tools.Evaluation
     /// <summary>
     /// Evaluates estimators on folders of mocap (.bvh, .amc): each file is retargeted to the canonical skeleton,
     /// resampled to the model rate, turned into tracker input by FK (as the data set builder does), and fed
-    /// tick by tick to every estimator from a fresh state; their poses are scored against the mocap.
+    /// tick by tick to every estimator from a fresh state; their poses are scored against the mocap, and their foot
+    /// contacts (<see cref="IFootContactEstimator"/>) against the mocap's contact labels
+    /// (<see cref="FootContactLabels"/>, default settings, on the resampled motion).
     /// </summary>
     public sealed class EvaluationRunner
     {
@@ -76,11 +78,18 @@ namespace TemporalIK.Tools.Evaluation
             IReadOnlyList<IPoseEstimator> estimators)
         {
             float bodySize = BodySize.FromRestPose(truth.Skeleton);
+            if (!BodySize.IsPlausible(bodySize))
+                throw new InvalidDataException(
+                    $"{motionName}: the performer's rest pose stands {bodySize:0.###} m tall (head above the lowest " +
+                    $"joint); expected {BodySize.MinMetres} to {BodySize.MaxMetres} m");
+            var labels = new float[truth.FrameCount * FootContactLabels.JointCount];
+            FootContactLabels.Label(truth, bodySize, FootContactLabelSettings.Default, labels);
             var recording = m_Synthesizer.Synthesize(truth);
             var truthPose = new CanonicalPose(truth.Skeleton);
             var reposed = new CanonicalPose(truth.Skeleton);
             var motion = results.AddMotion(folder, motionName, truth.FrameCount, bodySize);
             var accumulators = new PoseErrorAccumulator[estimators.Count][];
+            var contacts = new FootContactAccumulator[estimators.Count][];
             for (int e = 0; e < estimators.Count; e++)
             {
                 var estimator = estimators[e];
@@ -94,6 +103,10 @@ namespace TemporalIK.Tools.Evaluation
                     motion.Accumulators[e], results.Folder(folder).Accumulators[e], results.Overall.Accumulators[e],
                 };
                 foreach (var a in accumulators[e]) a.BeginMotion(truth.Skeleton);
+                contacts[e] = new[]
+                {
+                    motion.Contacts[e], results.Folder(folder).Contacts[e], results.Overall.Contacts[e],
+                };
             }
             // Tick by tick, every estimator in list order: a post-processed estimator reads the pose its source has
             // just made.
@@ -114,10 +127,17 @@ namespace TemporalIK.Tools.Evaluation
                     }
                     foreach (var a in accumulators[e])
                         a.Add(p.GlobalPositions, p.LocalRotations, truthPose.GlobalPositions, truthPose.LocalRotations);
+                    var footContacts = estimator is IFootContactEstimator c ? c.Contacts : default;
+                    var frameLabels = labels.AsSpan(f * FootContactLabels.JointCount, FootContactLabels.JointCount);
+                    foreach (var a in contacts[e])
+                        a.Add(p.GlobalPositions, truthPose.GlobalPositions, frameLabels, footContacts);
                 }
             }
             for (int e = 0; e < estimators.Count; e++)
+            {
                 foreach (var a in accumulators[e]) a.EndMotion();
+                foreach (var a in contacts[e]) a.EndMotion();
+            }
         }
 
         static string FolderName(string folder) =>

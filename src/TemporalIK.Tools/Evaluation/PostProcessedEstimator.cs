@@ -13,7 +13,7 @@ namespace TemporalIK.Tools.Evaluation
     /// <see cref="EvaluationRunner"/> steps first in every tick (estimators are stepped tick by tick in list
     /// order).
     /// </summary>
-    public sealed class PostProcessedEstimator : IPoseEstimator, IScoringSkeletonAware
+    public sealed class PostProcessedEstimator : IPoseEstimator, IScoringSkeletonAware, IFootContactEstimator
     {
         readonly IPoseEstimator m_Source;
         readonly Func<BodyCalibration> m_Calibration;
@@ -49,6 +49,26 @@ namespace TemporalIK.Tools.Evaluation
         /// <summary>The processed pose (the source's until the first <see cref="Step"/>).</summary>
         public CanonicalPose Pose => m_Pose ?? m_Source.Pose;
 
+        /// <summary>
+        /// With the grounding stage on: its foot locks (1 while a foot is in contact, heel and toe alike). Otherwise
+        /// the source's contacts (none if it reports none).
+        /// </summary>
+        public FootContacts Contacts
+        {
+            get
+            {
+                var s = Processor.Settings;
+                if (!s.Grounding || Processor.LegsLeftToApp) return SourceContacts;
+                float left = Processor.LeftFoot.InContact ? 1 : 0, right = Processor.RightFoot.InContact ? 1 : 0;
+                return new FootContacts
+                {
+                    LeftHeel = left, LeftToe = left, RightHeel = right, RightToe = right, Known = true,
+                };
+            }
+        }
+
+        FootContacts SourceContacts => m_Source is IFootContactEstimator c ? c.Contacts : default;
+
         /// <inheritdoc/>
         public void SetScoringSkeleton(Skeleton skeleton) => m_Scoring = skeleton;
 
@@ -74,7 +94,7 @@ namespace TemporalIK.Tools.Evaluation
             var calibration = m_Calibration?.Invoke();
             if (calibration != null) calibration.Apply(frame, out joints);
             float dt = m_First ? 0 : (float)(frame.Time - m_LastTime);
-            Processor.Process(m_Pose, joints, dt);
+            Processor.Process(m_Pose, joints, dt, SourceContacts);
             m_LastTime = frame.Time;
             m_First = false;
         }
