@@ -638,8 +638,8 @@ namespace TemporalIK.Cli.Commands
                 $"{r.PostP50Us:F2} / {r.PostP99Us:F2} µs, {r.PostBytesPerFrame:G3} bytes", "≤ 20 µs, 0 bytes");
             table.AddRow("  of which alone: smoothing / head + hand pins / grounding (p50)",
                 $"{r.PostSmoothingP50Us:F2} / {r.PostPinningP50Us:F2} / {r.PostGroundingP50Us:F2} µs", "");
-            table.AddRow("  grounding alone with a model's foot contacts (p50)", $"{r.PostGroundingContactsP50Us:F2} µs",
-                "");
+            table.AddRow("  grounding alone with a model's foot contacts (p50)",
+                $"{r.PostGroundingContactsP50Us:F2} µs", "");
             table.AddRow($"bytes allocated per full frame ({r.Steps:N0} steps)", $"{r.FrameBytesPerStep:G3}", "0");
             table.AddRow($"offline model only, {r.OfflineTicks:N0} ticks (LstmSession.RunSequence)",
                 $"{r.OfflineFramesPerSecond:N0} frames/s ({r.OfflineSeconds:F2} s); {r.OfflineFramesPerCpuSecond:N0} " +

@@ -68,6 +68,7 @@ namespace TemporalIK.Inference
         TrackerPose m_HeadJoint;     // the head joint pose fed in the last tick (where the warm-up rest pose stands)
         TrackerFrame m_Joints;       // the joint poses fed in the last tick (what post-processing pins to)
         bool m_PostProcessing, m_Processed;
+        FootContacts m_Contacts;     // the model's foot contacts of the last tick, for the grounding
         double m_LastInputTime;
         bool m_Smoothing;
         int m_HoldTicks, m_FadeTicks;
@@ -291,6 +292,13 @@ namespace TemporalIK.Inference
 
         /// <summary>The post-processing stages (settings, foot contact state), run once per tick.</summary>
         public PoseProcessor PostProcessor => m_Processor;
+
+        /// <summary>
+        /// The model's foot contact probabilities of the last tick, which the grounding locks feet by
+        /// (<see cref="FootContacts.Known"/> false for a model without contact outputs: the grounding judges contact
+        /// from the feet's height and speed).
+        /// </summary>
+        public FootContacts Contacts => m_Contacts;
 
         /// <summary>The One Euro smoothing filter (cut-off, beta), run once per tick.</summary>
         public OneEuroPoseFilter Filter => m_Filter;
@@ -625,10 +633,12 @@ namespace TemporalIK.Inference
         {
             StepCount++;
             bool ok = AllFinite(output);
+            m_Contacts = default;
             if (ok)
             {
                 m_Features.DecodeOutput(output, m_Decoded);
                 ok = AllFinite(m_Decoded);
+                // TODO(issue 26): m_Contacts = the output's contacts, read as PosePredictor reads its FootContacts.
             }
             if (ok) PosePredictor.CopyPose(m_Decoded, m_Prediction);
             else ModelFaults++;
@@ -677,7 +687,7 @@ namespace TemporalIK.Inference
             // After the warm-up only: the rest pose under the head is no body to pin or ground.
             if (m_PostProcessing && weight >= 1f)
             {
-                m_Processor.Process(shown, m_Joints, m_Processed ? period : 0f);
+                m_Processor.Process(shown, m_Joints, m_Processed ? period : 0f, m_Contacts);
                 m_Processed = true;
             }
             m_History.Push(shown, m_Skeleton, tickTime, Tracking);

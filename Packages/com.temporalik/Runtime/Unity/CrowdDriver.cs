@@ -1,5 +1,6 @@
 using System;
 using System.Collections.Generic;
+using TemporalIK.Core.PostProcessing;
 using TemporalIK.Inference;
 using TemporalIK.Inference.Batching;
 using UnityEngine;
@@ -49,6 +50,11 @@ namespace TemporalIK.Unity
         [SerializeField, Tooltip("Pin every avatar's head and hands to its devices and ground its feet " +
             "(post-processing; its own smoothing replaces the One Euro filter above).")]
         bool m_PostProcessing;
+
+        [SerializeField, Tooltip("Lock each avatar's feet where they were planted while in contact (the model's " +
+            "contact outputs decide when it has them, else the feet's height and speed), and keep them above the " +
+            "floor; without post-processing above, this grounding runs alone.")]
+        bool m_FootLocking = true;
 
         readonly List<CrowdAvatar> m_Members = new List<CrowdAvatar>();
         BatchPosePredictor m_Predictor;
@@ -110,6 +116,20 @@ namespace TemporalIK.Unity
             set
             {
                 m_PostProcessing = value;
+                if (m_Predictor != null) m_Predictor.Defaults = Settings();
+            }
+        }
+
+        /// <summary>
+        /// Whether every avatar's feet are locked while in contact and kept above the floor, with or without
+        /// <see cref="PostProcessing"/> (applies to avatars that join from now on).
+        /// </summary>
+        public bool FootLocking
+        {
+            get => m_FootLocking;
+            set
+            {
+                m_FootLocking = value;
                 if (m_Predictor != null) m_Predictor.Defaults = Settings();
             }
         }
@@ -211,7 +231,17 @@ namespace TemporalIK.Unity
             settings.Smoothing = m_Smoothing;
             settings.SmoothingMinCutoff = m_SmoothingMinCutoff;
             settings.SmoothingBeta = m_SmoothingBeta;
-            settings.PostProcessing = m_PostProcessing;
+            // Foot locking without the rest of the post-processing: the grounding stage alone (the One Euro filter
+            // above still smooths).
+            var post = PoseProcessorSettings.Default;
+            if (!m_PostProcessing)
+            {
+                post = PoseProcessorSettings.None;
+                post.Grounding = m_FootLocking;
+            }
+            post.FootLocking = m_FootLocking;
+            settings.PostProcessing = post.AnyStage;
+            settings.PostProcessingSettings = post;
             return settings;
         }
 

@@ -64,6 +64,11 @@ namespace TemporalIK.Unity
                 "replaces the One Euro smoothing above.")]
         PoseProcessorSettings m_PostProcessing = PoseProcessorSettings.Default;
 
+        [SerializeField, Tooltip("Lock each foot where it was planted while it is in contact: the model's contact " +
+            "outputs decide when it has them, else the foot's height and speed. Off: the grounding only keeps the " +
+            "feet above the floor. Overrides the Foot Locking field of Post Processing.")]
+        bool m_FootLocking = true;
+
         LivePosePipeline m_Pipeline;
         BodyCalibration m_Body;
         TPoseCalibrationSettings m_CalibrationSettings = TPoseCalibrationSettings.Default;
@@ -177,6 +182,20 @@ namespace TemporalIK.Unity
             }
         }
 
+        /// <summary>
+        /// Whether feet are locked while in contact (by the model's contacts when it has them); off, the grounding only
+        /// keeps them above the floor.
+        /// </summary>
+        public bool FootLocking
+        {
+            get => m_FootLocking;
+            set
+            {
+                m_FootLocking = value;
+                ApplySettings();
+            }
+        }
+
         /// <summary>The tracking space transform (null: world).</summary>
         public Transform TrackingSpace
         {
@@ -252,8 +271,10 @@ namespace TemporalIK.Unity
             settings.Smoothing = m_Smoothing;
             settings.SmoothingMinCutoff = m_SmoothingMinCutoff;
             settings.SmoothingBeta = m_SmoothingBeta;
-            settings.PostProcessing = m_PostProcessing.AnyStage;
-            settings.PostProcessingSettings = m_PostProcessing;
+            var post = m_PostProcessing;
+            post.FootLocking = m_FootLocking;
+            settings.PostProcessing = post.AnyStage;
+            settings.PostProcessingSettings = post;
             // a local source: its samples are read as they come, in the display's clock
             settings.InterpolationDelay = 0;
             return settings;

@@ -28,8 +28,8 @@ namespace TemporalIK.Core.Evaluation
 
         /// <summary>
         /// Length of each of the two half windows (before and after a frame) in which the joint's local support height
-        /// is taken as a low percentile of its height, seconds. Longer than a foot's swing (so that on flat ground every
-        /// half window holds some stance), shorter than a stand on a step or box.
+        /// is taken as a low percentile of its height, seconds. Longer than a foot's swing (so that on flat ground
+        /// every half window holds some stance), shorter than a stand on a step or box.
         /// </summary>
         public float SupportWindowSeconds;
 

@@ -31,7 +31,9 @@ namespace TemporalIK.Core.PostProcessing
         /// </summary>
         public bool HeelDown;
 
-        /// <summary>With a model's contacts: whether the toe is planted by the contact probability's hysteresis.</summary>
+        /// <summary>
+        /// With a model's contacts: whether the toe is planted by the contact probability's hysteresis.
+        /// </summary>
         public bool ToeDown;
 
         /// <summary>

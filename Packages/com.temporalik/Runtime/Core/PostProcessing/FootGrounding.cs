@@ -19,8 +19,9 @@ namespace TemporalIK.Core.PostProcessing
     /// toe touches down when its probability rises above <see cref="PoseProcessorSettings.ContactProbability"/> and
     /// lifts below <see cref="PoseProcessorSettings.ReleaseProbability"/>; the foot is locked while either is down,
     /// its ankle (or, once the heel has lifted, its toe, so the foot rolls over it) kept where contact began and its
-    /// yaw kept from then, pitch and roll the network's. A lock the leg cannot reach first lowers the whole body, eased,
-    /// by up to <see cref="PoseProcessorSettings.MaxHipDrop"/>; a lock that needs more breaks and is released.
+    /// yaw kept from then, pitch and roll the network's. A lock the leg cannot reach first lowers the whole body,
+    /// eased, by up to <see cref="PoseProcessorSettings.MaxHipDrop"/>; a lock that needs more breaks and is
+    /// released.
     /// </remarks>
     internal sealed class FootGrounding
     {
@@ -159,7 +160,8 @@ namespace TemporalIK.Core.PostProcessing
             }
         }
 
-        // Model contacts: both feet's goals first, then the body lowered for locks out of the legs' reach, then the legs.
+        // Model contacts: both feet's goals first, then the body lowered for locks out of the legs' reach, then the
+        // legs.
         void ModelFeet(CanonicalPose pose, in PoseProcessorSettings s, float dt, in FootContacts contacts, Vector3 hint)
         {
             float needed = 0;
@@ -273,7 +275,8 @@ namespace TemporalIK.Core.PostProcessing
             return length > 1e-6f ? Quaternion.Multiply(twist, 1 / length) : Quaternion.Identity;
         }
 
-        // How far the hips must come down for the leg to reach the goal (0 if it does; infinity if lowering cannot help).
+        // How far the hips must come down for the leg to reach the goal (0 if it does; infinity if lowering cannot
+        // help).
         static float DropToReach(CanonicalPose pose, int upLeg, Vector3 goal)
         {
             var p = pose.GlobalPositions;

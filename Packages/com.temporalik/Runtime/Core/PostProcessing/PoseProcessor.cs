@@ -134,7 +134,9 @@ namespace TemporalIK.Core.PostProcessing
         /// (<see cref="PoseProcessorSettings.ContactProbability"/>) instead of the foot's height and speed.
         /// </summary>
         /// <param name="pose">The network's pose (globals current); on return the processed pose.</param>
-        /// <param name="joints">Head, LeftHand and RightHand joint poses from the devices (calibration applied).</param>
+        /// <param name="joints">
+        /// Head, LeftHand and RightHand joint poses from the devices (calibration applied).
+        /// </param>
         /// <param name="deltaTime">Seconds since the previous call.</param>
         /// <param name="contacts">The model's contacts for this pose (default: none known).</param>
         public void Process(CanonicalPose pose, in TrackerFrame joints, float deltaTime, in FootContacts contacts)
