@@ -26,6 +26,9 @@ class Config:
     loss_weights: dict = dataclasses.field(default_factory=dict)  # output entry name or "kind:K" -> weight
     position_loss: float = 0.0  # weight of the joint position loss (needs the data set's positionMap); 0 = off
     position_scale: float = 0.05  # body sizes that count as one unit of position error (0.05: ~8 cm)
+    position_weights: dict = dataclasses.field(default_factory=dict)  # joint name -> weight in the position loss
+    contact_loss: float = 0.0   # weight of the foot contact cross-entropy (data sets with contact logits); 0 = off
+    contact_positive_weight: float = 1.0  # weight of planted frames against lifted ones in that cross-entropy
     patience: int = 10          # early stopping: epochs without a better validation loss
     max_epochs: int = 1000
     minutes: float = 25.0       # training wall-clock budget (export and loading excluded)
@@ -58,6 +61,11 @@ DEFAULT = Config(
     loss_weights={"Hips.position": 3, "Hips.rotation": 3, "LeftUpLeg.rotation": 2, "RightUpLeg.rotation": 2,
                   "LeftLeg.rotation": 2, "RightLeg.rotation": 2},
     position_loss=1.0,
+    # The devices' joints weigh more in the position loss, so the raw network already puts the head and hands near
+    # their devices (0.6.0); with the data set's per-sequence bodies the positions are each body's own.
+    position_weights={"Head": 3, "LeftHand": 3, "RightHand": 3},
+    # Foot contact logits (head-aligned version 2 data sets): their cross-entropy beside the pose loss.
+    contact_loss=0.5,
     minutes=26.0,
     # The average of the last few hundred steps' weights: as good as the best epoch at the last one, so the result
     # depends less on which epoch the noisy cmu-val criterion picks.

@@ -94,6 +94,27 @@ class DataSet:
             raise DataSetError(f"{self.directory}: x.npy has {len(self.x)} frames but y.npy has {len(self.y)}")
         self.sequences = self._check_sequences(d["sequences"])
         self.position_map = self._position_map(d.get("positionMap"))
+        self.bodies = self._bodies(files.get("bodies"))
+        self.contact_columns = np.array([e["offset"] for e in self.features["output"]
+                                         if e.get("kind") == "contactLogit"], dtype=np.int64)
+
+    def _bodies(self, relative):
+        """Rest offsets of each sequence's own skeleton in its body sizes, [sequences, joints, 3], or None."""
+        if relative is None:
+            return None
+        path = os.path.join(self.directory, relative)
+        if not os.path.isfile(path):
+            raise DataSetError(f"{self.json_path}: files.bodies names {relative}, which is not in {self.directory}")
+        a = np.load(path, mmap_mode=None)
+        joints = len(self.skeleton["joints"])
+        if a.ndim != 2 or a.shape != (len(self.sequences), 3 * joints):
+            raise DataSetError(f"{path}: shape {a.shape}; expected ({len(self.sequences)}, {3 * joints}) "
+                               "(one row of rest offsets per sequence)")
+        return np.ascontiguousarray(a.reshape(len(self.sequences), joints, 3), dtype=np.float32)
+
+    def sequence_of_rows(self):
+        """Index of the sequence each row belongs to."""
+        return np.repeat(np.arange(len(self.sequences), dtype=np.int64), [n for _, n in self.sequences])
 
     @property
     def frames(self):
@@ -222,6 +243,10 @@ def normalisation(dataset, world_xz_range=0.0, floor=1e-3):
         extra = world_xz_range ** 2 / 3.0
         x_var[dataset.world_xz.input.ravel()] += extra
         y_var[dataset.world_xz.output.ravel()] += extra
+    # Contact logits are trained by cross-entropy on 0/1 labels: the network's column is the logit itself.
+    contacts = getattr(dataset, "contact_columns", np.zeros(0, dtype=np.int64))
+    y_mean[contacts] = 0.0
+    y_var[contacts] = 1.0
     f = lambda v: np.maximum(np.sqrt(v), floor).astype(np.float32)
     return x_mean.astype(np.float32), f(x_var), y_mean.astype(np.float32), f(y_var)
 
@@ -239,6 +264,8 @@ def merged(datasets):
     m.directory = "+".join(d.directory for d in datasets)
     m.x = np.concatenate([d.x for d in datasets])
     m.y = np.concatenate([d.y for d in datasets])
+    m.bodies = (np.concatenate([d.bodies for d in datasets])
+                if all(d.bodies is not None for d in datasets) else None)
     m.sequences, offset = [], 0
     for d in datasets:
         m.sequences += [(s + offset, n) for s, n in d.sequences]

@@ -45,6 +45,7 @@ class WindowBatcher:
         self.rng = rng
         self.offsets = np.arange(self.total, dtype=np.int64)
         self.starts_sequence = dataset.sequence_start_mask()
+        self.row_sequence = dataset.sequence_of_rows() if dataset.bodies is not None else None
 
     def __call__(self, starts):
         starts = np.asarray(starts, dtype=np.int64)
@@ -62,17 +63,47 @@ class WindowBatcher:
             x[:, :, wx.input[:, 1]] += d[:, :, 1:]
             y[:, :, wx.output[:, 0]] += d[:, :, :1]
             y[:, :, wx.output[:, 1]] += d[:, :, 1:]
-        return torch.from_numpy(x), torch.from_numpy(y), torch.from_numpy(mask)
+        bodies = (torch.from_numpy(self.ds.bodies[self.row_sequence[starts]])
+                  if self.row_sequence is not None else None)
+        return torch.from_numpy(x), torch.from_numpy(y), torch.from_numpy(mask), bodies
 
 
 def column_weights(features, weights):
-    """Per output column loss weight from `{entry name or "kind:K": w}`, rescaled to mean 1."""
+    """Per output column loss weight from `{entry name or "kind:K": w}`, rescaled to mean 1 over the pose columns.
+    Contact logits weigh 0 here: their loss is the cross-entropy of ContactLoss."""
     w = np.ones(sum(e["size"] for e in features["output"]), dtype=np.float32)
     for e in features["output"]:
         for key in (e["name"], "kind:" + str(e.get("kind", ""))):
             if key in weights:
                 w[e["offset"]:e["offset"] + e["size"]] = float(weights[key])
-    return torch.from_numpy(w / w.mean())
+        if e.get("kind") == "contactLogit":
+            w[e["offset"]:e["offset"] + e["size"]] = 0.0
+    return torch.from_numpy(w / w[w > 0].mean())
+
+
+def pose_weights(features):
+    """1 for every pose column, 0 for contact logits: the plain mean squared error of the pose."""
+    return column_weights(features, {})
+
+
+class ContactLoss:
+    """Binary cross-entropy of the contact logits against the builder's 0/1 labels (foot joint planted on the
+    floor), positives weighted by `positive_weight`; also the share of frames whose contact is called right."""
+
+    def __init__(self, columns, positive_weight=1.0):
+        self.columns = torch.as_tensor(columns, dtype=torch.long)
+        self.positive_weight = torch.tensor(float(positive_weight))
+
+    def per_frame(self, pred_n, target_n):
+        logits, labels = pred_n[..., self.columns], target_n[..., self.columns]
+        bce = torch.nn.functional.binary_cross_entropy_with_logits(
+            logits, labels, pos_weight=self.positive_weight, reduction="none").mean(-1)
+        right = ((logits > 0).float() == labels).float().mean(-1)
+        return bce, right
+
+    def __call__(self, pred_n, target_n, mask):
+        bce, _ = self.per_frame(pred_n, target_n)
+        return (bce * mask).sum() / mask.sum().clamp_min(1.0)
 
 
 def cosine_lr(lr, min_lr, fraction):
@@ -93,12 +124,34 @@ class PositionLoss:
     orthonormal (Gram-Schmidt, as model-format.md decodes it; so the loss cannot be lowered by shrinking the columns
     towards their mean, which the runtime's decode would undo), then each block's third column c = a x b appended."""
 
-    def __init__(self, position_map, y_mean, y_std, scale, features):
+    def __init__(self, position_map, y_mean, y_std, scale, features, skeleton=None, joint_weights=None):
         self.map_t = torch.from_numpy(position_map).t().contiguous()   # [F_out, 3 * joints]
         self.y_mean = torch.as_tensor(y_mean)
         self.y_std = torch.as_tensor(y_std)
         self.scale = float(scale)
         blocks = [e["offset"] for e in features["output"] if e.get("kind") == "rotation6d" and e["size"] == 6]
+        # Per-sequence skeletons (the data set's bodies): positions by FK from each joint's rotation block instead of
+        # the reference skeleton's map. ancestors[j, k] = 1 when bone k (child k of its parent) lies on j's chain.
+        self.fk = None
+        if skeleton is not None and all(n + ".rotation" in {e["name"] for e in features["output"]}
+                                        for n in skeleton["joints"]):
+            names, parents = skeleton["joints"], skeleton["parents"]
+            offset_of = {e["name"]: e["offset"] for e in features["output"]}
+            rotation_block = [blocks.index(offset_of[n + ".rotation"]) for n in names]
+            ancestors = np.zeros((len(names), len(names)), dtype=np.float32)
+            for j in range(len(names)):
+                k = j
+                while parents[k] >= 0:
+                    ancestors[j, k] = 1.0
+                    k = parents[k]
+            self.fk = (torch.tensor([rotation_block[max(p, 0)] for p in parents], dtype=torch.long),
+                       torch.from_numpy(ancestors), offset_of["Hips.position"])
+        w = np.ones(self.map_t.shape[1] // 3, dtype=np.float32)
+        for name, value in (joint_weights or {}).items():
+            if skeleton is None or name not in skeleton["joints"]:
+                raise SystemExit(f"position_weights names joint '{name}', which the data set's skeleton lacks")
+            w[skeleton["joints"].index(name)] = float(value)
+        self.joint_weights = torch.from_numpy(w / w.mean())
         self.a = torch.tensor([[o, o + 1, o + 2] for o in blocks], dtype=torch.long).reshape(-1)
         self.b = torch.tensor([[o + 3, o + 4, o + 5] for o in blocks], dtype=torch.long).reshape(-1)
         self.blocks = len(blocks)
@@ -119,14 +172,34 @@ class PositionLoss:
         y[..., self.b] = b.reshape(y.shape[:-1] + (-1,))
         return torch.cat([y, c.reshape(y.shape[:-1] + (-1,))], dim=-1)
 
-    def per_frame(self, pred_n, target_n):
-        """[batch, seq] mean squared joint distance / scale^2, and the mean joint distance in body sizes."""
-        p = (self.extended(pred_n) - self.extended(target_n)) @ self.map_t
-        d2 = (p.reshape(*p.shape[:-1], -1, 3) ** 2).sum(-1)
-        return d2.mean(-1) / self.scale ** 2, (d2 + 1e-12).sqrt().mean(-1)
+    def positions(self, yn, bodies):
+        """Joint positions [batch, seq, joints, 3] of normalised outputs on each window's own skeleton (bodies:
+        [batch, joints, 3] rest offsets in body sizes): hips + sum over the chain of R_parent . offset."""
+        e = self.extended(yn)
+        n = self.blocks
+        size = e.shape[-1] - 3 * n
+        a = e[..., self.a].reshape(e.shape[:-1] + (n, 3))
+        b = e[..., self.b].reshape(e.shape[:-1] + (n, 3))
+        c = e[..., size:].reshape(e.shape[:-1] + (n, 3))
+        parent_block, ancestors, hips = self.fk
+        o = bodies[:, None, :, :]                                   # [batch, 1, joints, 3]
+        bones = (o[..., 0:1] * a[..., parent_block, :] + o[..., 1:2] * b[..., parent_block, :]
+                 + o[..., 2:3] * c[..., parent_block, :])            # [batch, seq, joints, 3]
+        root = e[..., hips:hips + 3].unsqueeze(-2)
+        return root + torch.einsum("jk,bskd->bsjd", ancestors, bones)
 
-    def __call__(self, pred_n, target_n, mask):
-        err, _ = self.per_frame(pred_n, target_n)
+    def per_frame(self, pred_n, target_n, bodies=None):
+        """[batch, seq] mean squared joint distance / scale^2 (joints weighted), and the mean joint distance in body
+        sizes."""
+        if bodies is not None and self.fk is not None:
+            d2 = ((self.positions(pred_n, bodies) - self.positions(target_n, bodies)) ** 2).sum(-1)
+        else:
+            p = (self.extended(pred_n) - self.extended(target_n)) @ self.map_t
+            d2 = (p.reshape(*p.shape[:-1], -1, 3) ** 2).sum(-1)
+        return (d2 * self.joint_weights).mean(-1) / self.scale ** 2, (d2 + 1e-12).sqrt().mean(-1)
+
+    def __call__(self, pred_n, target_n, mask, bodies=None):
+        err, _ = self.per_frame(pred_n, target_n, bodies)
         return (err * mask).sum() / mask.sum().clamp_min(1.0)
 
 
@@ -179,14 +252,15 @@ def validate_windows(net, dataset, cfg, positions=None):
     if len(starts) == 0:
         return float("nan")
     batcher = WindowBatcher(dataset, cfg.burnin, cfg.window, 0.0, None)
+    pose = pose_weights(dataset.features)
     total, count = 0.0, 0.0
     for i in range(0, len(starts), cfg.batch):
-        x, y, m = batcher(starts[i:i + cfg.batch])
+        x, y, m, bodies = batcher(starts[i:i + cfg.batch])
         pred, _, _ = net.core(net.normalise_x(x))
         yn = net.normalise_y(y)
-        err = ((pred - yn) ** 2).mean(-1)
+        err = (((pred - yn) ** 2) * pose).mean(-1)
         if positions is not None:
-            err = err + cfg.position_loss * positions.per_frame(pred, yn)[0]
+            err = err + cfg.position_loss * positions.per_frame(pred, yn, bodies)[0]
         total += float((err * m).sum())
         count += float(m.sum())
     return total / count
@@ -200,6 +274,7 @@ def validate_sequences(net, dataset, max_batch=64, positions=None, position_weig
     error is NaN."""
     net.eval()
     order = sorted(range(len(dataset.sequences)), key=lambda i: -dataset.sequences[i][1])
+    pose = pose_weights(dataset.features)
     total, count, distance = 0.0, 0, 0.0
     for b in range(0, len(order), max_batch):
         group = [dataset.sequences[i] for i in order[b:b + max_batch]]
@@ -211,9 +286,11 @@ def validate_sequences(net, dataset, max_batch=64, positions=None, position_weig
             x[j, :n], y[j, :n], m[j, :n] = dataset.x[s:s + n], dataset.y[s:s + n], 1.0
         pred, _, _ = net.core(net.normalise_x(torch.from_numpy(x)))
         yn, mt = net.normalise_y(torch.from_numpy(y)), torch.from_numpy(m)
-        err = ((pred - yn) ** 2).mean(-1)
+        err = (((pred - yn) ** 2) * pose).mean(-1)
+        bodies = (torch.from_numpy(dataset.bodies[order[b:b + max_batch]])
+                  if dataset.bodies is not None else None)
         if positions is not None:
-            squared, dist = positions.per_frame(pred, yn)
+            squared, dist = positions.per_frame(pred, yn, bodies)
             err = err + position_weight * squared
             distance += float((dist * mt).sum())
         total += float((err * mt).sum())
@@ -379,7 +456,12 @@ class Trainer:
             if train.position_map is None:
                 raise SystemExit(f"{train.json_path}: position_loss needs a positionMap (a head-aligned data set built "
                                  "by `temporalik dataset build` of this version)")
-            self.positions = PositionLoss(train.position_map, stats[2], stats[3], cfg.position_scale, train.features)
+            self.positions = PositionLoss(train.position_map, stats[2], stats[3], cfg.position_scale, train.features,
+                                          train.skeleton, cfg.position_weights)
+        self.contacts = (ContactLoss(train.contact_columns, cfg.contact_positive_weight)
+                         if len(train.contact_columns) and cfg.contact_loss > 0 else None)
+        if self.weights is None and len(train.contact_columns):
+            self.weights = pose_weights(train.features)
 
     def _build_batches(self):
         """This rank's shuffled windows, the batcher that gathers and augments them, and the input noise."""
@@ -476,7 +558,7 @@ class Trainer:
         self.model.train()
         self.sampler.set_epoch(epoch)
         loss_sum, n = 0.0, 0
-        for i, (x, y, m) in enumerate(self.loader):
+        for i, (x, y, m, bodies) in enumerate(self.loader):
             if i >= self.steps:
                 break
             xn = net.normalise_x(x)
@@ -486,7 +568,9 @@ class Trainer:
             yn = net.normalise_y(y)
             loss = masked_loss(pred, yn, m, self.weights)
             if self.positions is not None:
-                loss = loss + cfg.position_loss * self.positions(pred, yn, m)
+                loss = loss + cfg.position_loss * self.positions(pred, yn, m, bodies)
+            if self.contacts is not None:
+                loss = loss + cfg.contact_loss * self.contacts(pred, yn, m)
             self.opt.zero_grad(set_to_none=True)
             loss.backward()
             if cfg.grad_clip > 0:

@@ -22,8 +22,8 @@ from temporalik_train.dataset import DataSet, DataSetError, WorldXZ, merged, nor
 from temporalik_train.model import TemporalIKNet  # noqa: E402
 from temporalik_train.model_format import attribution, export_model, verify  # noqa: E402
 from temporalik_train.model_metrics import AnnotateError, metrics_from  # noqa: E402
-from temporalik_train.trainer import (PositionLoss, WeightAverage, WindowBatcher, config_from,  # noqa: E402
-                                      cosine_lr, selection_set)
+from temporalik_train.trainer import (ContactLoss, PositionLoss, WeightAverage, WindowBatcher,  # noqa: E402
+                                      column_weights, config_from, cosine_lr, selection_set)
 
 from . import synthetic  # noqa: E402
 
@@ -84,7 +84,7 @@ class Windows(Fixture):
         ds = DataSet(self.dir)
         batcher = WindowBatcher(ds, burnin=8, window=16, translation=0.0, rng=None)
         first = ds.sequences[1][0]
-        _, _, mask = batcher([first, first + 1])
+        _, _, mask, _ = batcher([first, first + 1])
         self.assertTrue(torch.all(mask[0] == 1))
         self.assertTrue(torch.all(mask[1, :8] == 0) and torch.all(mask[1, 8:] == 1))
 
@@ -210,6 +210,48 @@ class Positions(Fixture):
         self.assertAlmostEqual(float(squared), (0.01 + d1 ** 2) / 2 / 0.01, places=4)
         self.assertAlmostEqual(float(loss(pred, target, torch.ones(1, 1))), float(squared), places=5)
 
+    def test_each_bodys_own_skeleton_moves_its_joints_where_the_reference_map_would_for_that_skeleton(self):
+        # Two joints: the root at the position columns, and J1 hanging from it by the skeleton's offset, turned by
+        # the root's rotation block. The map holds offset (0, 0.5, 0); a body's own offset (0.3, 0.2, 0.1) must move
+        # J1 by R . (0.3, 0.2, 0.1), which the map cannot know.
+        layout = {"output": [{"name": "Hips.position", "offset": 0, "size": 3, "kind": "position"},
+                             {"name": "Hips.rotation", "offset": 3, "size": 6, "kind": "rotation6d"},
+                             {"name": "J1.rotation", "offset": 9, "size": 6, "kind": "rotation6d"}]}
+        skeleton = {"joints": ["Hips", "J1"], "parents": [-1, 0]}
+        m = np.zeros((6, 21), np.float32)
+        for a in range(3):
+            m[a, a] = m[3 + a, a] = 1.0
+            m[3 + a, 6 + a] = 0.5
+        loss = PositionLoss(m, np.zeros(15, np.float32), np.ones(15, np.float32), 0.1, layout, skeleton)
+        # Root at (1, 0, 0), turned 90 degrees about y: x -> -z, y -> y, z -> x.
+        y = torch.tensor([[[1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 1.0, 0.0] + [1, 0, 0, 0, 1, 0]]])
+        body = torch.tensor([[[0.0, 0.0, 0.0], [0.3, 0.2, 0.1]]])
+        p = loss.positions(y, body)[0, 0]
+        for got, want in zip(p[1].tolist(), [1.0 + 0.1, 0.2, -0.3]):
+            self.assertAlmostEqual(got, want, places=6)
+        reference = torch.tensor([[[0.0, 0.0, 0.0], [0.0, 0.5, 0.0]]])
+        squared_map, _ = loss.per_frame(y * 0.9, y)
+        squared_fk, _ = loss.per_frame(y * 0.9, y, reference)
+        self.assertAlmostEqual(float(squared_fk), float(squared_map), places=5)
+
+    def test_device_joints_weigh_more_in_the_position_loss_when_asked(self):
+        layout = self.layout(1)
+        skeleton = {"joints": ["Hips", "Head"], "parents": [-1, 0]}
+        m = np.zeros((6, 12), np.float32)
+        for a in range(3):
+            m[a, a] = m[3 + a, a] = 1.0
+            m[3 + a, 6 + a] = 0.5
+        plain = PositionLoss(m, np.zeros(9, np.float32), np.ones(9, np.float32), 0.1, layout, skeleton)
+        heavy = PositionLoss(m, np.zeros(9, np.float32), np.ones(9, np.float32), 0.1, layout, skeleton, {"Head": 3})
+        target = torch.tensor([[[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0]]])
+        pred = target.clone()
+        pred[0, 0, 6], pred[0, 0, 7] = 1.0, 0.0          # only the Head moves (b turns from y to x)
+        pred[0, 0, 3], pred[0, 0, 4] = 0.0, -1.0
+        self.assertAlmostEqual(float(heavy.per_frame(pred, target)[0]) / float(plain.per_frame(pred, target)[0]),
+                               1.5, places=5)   # weights (1, 3) scaled to mean 1: (0.5, 1.5) against (1, 1)
+        with self.assertRaises(SystemExit):
+            PositionLoss(m, np.zeros(9, np.float32), np.ones(9, np.float32), 0.1, layout, skeleton, {"Nose": 2})
+
     def test_the_data_sets_position_map_is_read_dense(self):
         def add(d):
             d["positionMap"] = {"shape": [6, 192], "rows": [0, 3, 3], "columns": [0, 0, 191],
@@ -261,6 +303,24 @@ class Network(Fixture):
             steps.append(y)
         torch.testing.assert_close(torch.cat(steps, 1), whole, atol=1e-5, rtol=1e-5)
         torch.testing.assert_close(h, hn, atol=1e-5, rtol=1e-5)
+
+
+class Contacts(unittest.TestCase):
+    def test_contact_logits_are_scored_by_cross_entropy_and_left_out_of_the_pose_error(self):
+        features = {"output": [{"name": "Hips.position", "offset": 0, "size": 3, "kind": "position"},
+                               {"name": "LeftFoot.contact", "offset": 3, "size": 1, "kind": "contactLogit"}]}
+        weights = column_weights(features, {})
+        self.assertEqual(weights.tolist(), [1.0, 1.0, 1.0, 0.0])
+        loss = ContactLoss([3])
+        labels = torch.tensor([[[0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 0.0]]])
+        sure = torch.tensor([[[0.0, 0.0, 0.0, 8.0], [0.0, 0.0, 0.0, -8.0]]])
+        wrong = -sure
+        self.assertLess(float(loss(sure, labels, torch.ones(1, 2))), 1e-3)
+        self.assertGreater(float(loss(wrong, labels, torch.ones(1, 2))), 7.9)
+        self.assertEqual(loss.per_frame(sure, labels)[1].tolist(), [[1.0, 1.0]])
+        heavy = ContactLoss([3], positive_weight=4.0)
+        self.assertAlmostEqual(float(heavy(wrong[:, :1], labels[:, :1], torch.ones(1, 1))),
+                               4 * float(loss(wrong[:, :1], labels[:, :1], torch.ones(1, 1))), places=4)
 
 
 class CommandLineConfig(unittest.TestCase):

@@ -96,6 +96,16 @@ namespace TemporalIK.Cli.Commands
                 Description = "Largest relative bone length change of yaw copies",
                 DefaultValueFactory = _ => 0.05f,
             };
+            var armSpan = new Option<string>("--arm-span")
+            {
+                Description = "Reshape each yaw copy's body to an arm span (wrist to wrist in a T-pose, head heights) " +
+                    "uniform in MIN:MAX (e.g. 0.80:1.00; default: each take's own)",
+            };
+            var hipHeight = new Option<string>("--hip-height")
+            {
+                Description = "Reshape each yaw copy's body to a hip height (head heights) uniform in MIN:MAX " +
+                    "(e.g. 0.56:0.72; default: each take's own)",
+            };
             var minFrames = new Option<int>("--min-frames")
             {
                 Description = "Drop sequences shorter than this many ticks",
@@ -118,8 +128,8 @@ namespace TemporalIK.Cli.Commands
             cmd.Arguments.Add(inputs);
             foreach (
                 var o in new Option[]
-                { output, fps, mirror, yawCopies, seed, features, offsets, scale, speed, dropouts, boneScale, minFrames,
-                    jobs, strict, json })
+                { output, fps, mirror, yawCopies, seed, features, offsets, scale, speed, dropouts, boneScale, armSpan,
+                    hipHeight, minFrames, jobs, strict, json })
                 cmd.Options.Add(o);
             cmd.SetAction(parse =>
             {
@@ -143,6 +153,10 @@ namespace TemporalIK.Cli.Commands
                 {
                     (options.ScaleMin, options.ScaleMax) = ParseRange("--scale", parse.GetValue(scale), "0.85:1.15");
                     (options.SpeedMin, options.SpeedMax) = ParseRange("--speed", parse.GetValue(speed), "0.8:1.25");
+                    if (parse.GetValue(armSpan) is string span)
+                        options.ArmSpanRange = ParseRange("--arm-span", span, "0.80:1.00");
+                    if (parse.GetValue(hipHeight) is string hips)
+                        options.HipHeightRange = ParseRange("--hip-height", hips, "0.56:0.72");
                     var offsetsPath = parse.GetValue(offsets);
                     if (offsetsPath != null) options.DeviceOffsets = DeviceOffsets.ReadFile(offsetsPath);
                     return Run(options, parse.GetValue(json));

@@ -71,8 +71,18 @@ namespace TemporalIK.Tools.Datasets
                 throw new ArgumentException(
                     $"--dropouts must be 0 or more per minute, found {options.DropoutsPerMinute}");
             }
+            CheckRange(options.ArmSpanRange, BodyProportions.MinArmSpan, BodyProportions.MaxArmSpan, "--arm-span");
+            CheckRange(options.HipHeightRange, BodyProportions.MinHipHeight, BodyProportions.MaxHipHeight,
+                "--hip-height");
             if (!(options.BoneScale >= 0) || options.BoneScale >= 0.5f)
                 throw new ArgumentException($"the bone scale must be in [0, 0.5), found {options.BoneScale}");
+        }
+
+        static void CheckRange((float Min, float Max)? range, float min, float max, string option)
+        {
+            if (range.HasValue && !(range.Value.Min >= min && range.Value.Max <= max && range.Value.Min <= range.Value.Max))
+                throw new ArgumentException(
+                    $"{option} {range.Value.Min}:{range.Value.Max} is not a range within {min}:{max} head heights");
         }
 
         /// <summary>
@@ -120,6 +130,9 @@ namespace TemporalIK.Tools.Datasets
 
             /// <summary>Standing head height of the sequence's body, metres.</summary>
             public float BodySize { get; set; }
+
+            /// <summary>The proportions of the sequence's body (its rest pose).</summary>
+            public BodyProportions Proportions { get; set; }
 
             /// <summary>Whether this is the mirror image of the take.</summary>
             public bool Mirrored { get; set; }
@@ -421,6 +434,7 @@ namespace TemporalIK.Tools.Datasets
             CanonicalPose pose)
         {
             var factors = new float[CanonicalSkeleton.JointCount];
+            var shape = new float[CanonicalSkeleton.JointCount];
             for (int copy = 0; copy <= m_Options.YawCopies; copy++)
             {
                 var variant = motion;
@@ -437,6 +451,15 @@ namespace TemporalIK.Tools.Datasets
                         factors[j] = twin < j
                             ? factors[twin]
                             : 1 + m_Options.BoneScale * (float)(2 * random.NextDouble() - 1);
+                    }
+                    // Drawn only when asked for, so builds without new bodies keep their random stream.
+                    if (m_Options.ArmSpanRange.HasValue || m_Options.HipHeightRange.HasValue)
+                    {
+                        var own = BodyProportions.FromRestPose(motion.Skeleton);
+                        var body = new BodyProportions(Draw(m_Options.ArmSpanRange, own.ArmSpan, random),
+                            Draw(m_Options.HipHeightRange, own.HipHeight, random));
+                        body.Factors(motion.Skeleton, shape);
+                        for (int j = 0; j < factors.Length; j++) factors[j] *= shape[j];
                     }
                     // Drawn only when the range is open, so builds without speed changes keep their random stream.
                     if (m_Options.SpeedMax > m_Options.SpeedMin)
@@ -466,6 +489,10 @@ namespace TemporalIK.Tools.Datasets
             }
         }
 
+        // A value uniform in the range, or the body's own where no range is given.
+        static float Draw((float Min, float Max)? range, float own, Random random) =>
+            range.HasValue ? range.Value.Min + (float)random.NextDouble() * (range.Value.Max - range.Value.Min) : own;
+
         /// <summary>
         /// The take played <paramref name="speed"/> times as fast, at the model's rate: sampled every speed / rate
         /// seconds of capture.
@@ -491,6 +518,7 @@ namespace TemporalIK.Tools.Datasets
                 SourceEnd = sourceEnd,
                 Length = frames,
                 BodySize = BodySize.FromRestPose(motion.Skeleton),
+                Proportions = BodyProportions.FromRestPose(motion.Skeleton),
                 Mirrored = mirrored,
                 YawDegrees = yaw,
                 Scale = scale,
@@ -524,6 +552,7 @@ namespace TemporalIK.Tools.Datasets
             int ni = set.InputSize, no = set.OutputSize;
             set.Reset();
             set.BodySize = BodySize.FromRestPose(motion.Skeleton);
+            set.Proportions = BodyProportions.FromRestPose(motion.Skeleton);
             var guard = losses != null ? new TrackerInputGuard(set.BodySize) : null;
             for (int f = 0; f < motion.FrameCount; f++)
             {
@@ -596,6 +625,8 @@ namespace TemporalIK.Tools.Datasets
                     .Set("sourceFrameRate", r.SourceFrameRate)
                     .Set("sourceFrames", r.SourceFrames)
                     .Set("bodySize", BodySize.FromRestPose(r.Skeleton))
+                    .Set("armSpan", BodyProportions.FromRestPose(r.Skeleton).ArmSpan)
+                    .Set("hipHeight", BodyProportions.FromRestPose(r.Skeleton).HipHeight)
                     .Set("sequences", r.Sequences.Count)
                     .Set("frames", r.Rows));
 
@@ -609,6 +640,8 @@ namespace TemporalIK.Tools.Datasets
                     .Set("start", (double)s.Start)
                     .Set("length", s.Length)
                     .Set("bodySize", s.BodySize)
+                    .Set("armSpan", s.Proportions.ArmSpan)
+                    .Set("hipHeight", s.Proportions.HipHeight)
                     .Set("mirrored", s.Mirrored)
                     .Set("yawDegrees", Math.Round(s.YawDegrees, 3))
                     .Set("scale", s.Scale)
@@ -642,6 +675,12 @@ namespace TemporalIK.Tools.Datasets
                     .Set("speed", JsonValue.FromFloats(new[] { m_Options.SpeedMin, m_Options.SpeedMax }))
                     .Set("dropoutsPerMinute", m_Options.DropoutsPerMinute)
                     .Set("boneScale", m_Options.BoneScale)
+                    .Set("armSpan", RangeJson(m_Options.ArmSpanRange))
+                    .Set("hipHeight", RangeJson(m_Options.HipHeightRange))
+                    .Set("bodies", "with armSpan or hipHeight ranges, each yaw copy is first reshaped to proportions " +
+                        "uniform in them (head heights; the take's own where none is given): upper arms and forearms " +
+                        "to the arm span, thighs and shins to the hip height, the spine keeping the head height " +
+                        "(BodyProportions.Factors); boneScale then varies each bone")
                     .Set("online", "x/z translation is left to the trainer (features.worldXZ)"))
                 .Set("repairs", JsonValue.NewObject()
                     .Set("rootJumpSpeed", m_Options.JumpSpeed)
@@ -687,6 +726,9 @@ namespace TemporalIK.Tools.Datasets
                 .Set("columns", JsonValue.FromInts(columns.ToArray()))
                 .Set("values", JsonValue.FromFloats(values.ToArray()));
         }
+
+        static JsonValue RangeJson((float Min, float Max)? range) =>
+            range.HasValue ? JsonValue.FromFloats(new[] { range.Value.Min, range.Value.Max }) : JsonValue.Null();
 
         static Skeleton MirroredSkeleton(Skeleton skeleton)
         {

@@ -58,6 +58,16 @@ namespace TemporalIK.Tools.Datasets
         /// <summary>Largest relative change of one bone's length in yaw copies (left and right alike).</summary>
         public float BoneScale { get; set; } = 0.05f;
 
+        /// <summary>
+        /// Arm spans (wrist to wrist in a T-pose, in head heights) that yaw copies' bodies are reshaped to, uniform in
+        /// the range; null keeps each take's own (<see cref="TemporalIK.Core.Features.BodyProportions"/>).
+        /// </summary>
+        public (float Min, float Max)? ArmSpanRange { get; set; }
+
+        /// <summary>Hip heights (head heights) that yaw copies' bodies are reshaped to; null keeps each take's own.
+        /// </summary>
+        public (float Min, float Max)? HipHeightRange { get; set; }
+
         /// <summary>Write nothing when any file cannot be used.</summary>
         public bool Strict { get; set; }
 

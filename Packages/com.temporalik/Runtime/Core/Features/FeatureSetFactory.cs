@@ -45,8 +45,16 @@ namespace TemporalIK.Core.Features
                 throw nameJson.Error(
                     $"unknown feature configuration \"{nameJson.AsString()}\"; this runtime has " +
                     $"{string.Join(", ", Names)}");
-            FeatureLayout.Check(layout, set, set is PaperFeatureSet ? PaperFeatureSet.Version
-                : HeadAlignedFeatureSet.Version);
+            if (set is HeadAlignedFeatureSet)
+            {
+                // Every version this runtime implements reads; the check then holds the layout to that version.
+                var versionJson = layout["version"];
+                int version = versionJson.AsInt();
+                if (version >= HeadAlignedFeatureSet.FirstVersion && version <= HeadAlignedFeatureSet.Version)
+                    set = new HeadAlignedFeatureSet(version);
+                FeatureLayout.Check(layout, set, ((HeadAlignedFeatureSet)set).LayoutVersion);
+            }
+            else FeatureLayout.Check(layout, set, PaperFeatureSet.Version);
             return set;
         }
 

@@ -11,23 +11,50 @@ namespace TemporalIK.Core.Features
     /// The default configuration, <c>head-aligned</c>: everything in the heading frame of the head (see
     /// <see cref="Heading"/>), lengths divided by body size, rotations as 6D, velocities per second. It is
     /// invariant by construction to where the wearer stands and faces, and to their size.
-    /// <para>Inputs (35): head height (1), head rotation (6), head velocity (3); per hand position (3),
-    /// rotation (6), velocity (3); the heading's yaw rate in rad/s (1).</para>
-    /// <para>Outputs (129): hips position (3), then the global rotation of each of the 21 canonical joints (6
-    /// each).</para>
+    /// <para>Inputs (37): head height (1), head rotation (6), head velocity (3); per hand position (3),
+    /// rotation (6), velocity (3); the heading's yaw rate in rad/s (1); the body's proportions, arm span and hip
+    /// height in head heights (2, see <see cref="BodyProportions"/>).</para>
+    /// <para>Outputs (133): hips position (3), then the global rotation of each of the 21 canonical joints (6
+    /// each), then a contact logit for each foot joint (4: left ankle and toe, right ankle and toe; see
+    /// <see cref="FootContacts"/>).</para>
+    /// <para>Version 1, which models up to 0.5.0 use, has neither the proportions nor the contacts (35 inputs, 129
+    /// outputs); <see cref="HeadAlignedFeatureSet(int)"/> builds it.</para>
     /// </summary>
     public sealed class HeadAlignedFeatureSet : IFeatureSet
     {
         /// <summary>The configuration's name in metadata.</summary>
         public const string FeatureName = "head-aligned";
 
-        /// <summary>Layout version; bump it when the meaning of any column changes.</summary>
-        public const int Version = 1;
+        /// <summary>Layout version this runtime writes; bump it when the meaning of any column changes.</summary>
+        public const int Version = 2;
 
-        /// <summary>Length of an input vector.</summary>
-        public const int InputCount = 35;
-        /// <summary>Length of an output vector: hips position (3) and a 6D rotation per canonical joint.</summary>
-        public const int OutputCount = 3 + 6 * CanonicalSkeleton.JointCount;
+        /// <summary>The first version, without body proportions and contacts, which this runtime still reads.</summary>
+        public const int FirstVersion = 1;
+
+        /// <summary>Length of an input vector (this version).</summary>
+        public const int InputCount = 37;
+
+        /// <summary>
+        /// Length of an output vector (this version): hips position (3), a 6D rotation per canonical joint, and the
+        /// foot contact logits.
+        /// </summary>
+        public const int OutputCount = 3 + 6 * CanonicalSkeleton.JointCount + FootContacts.Count;
+
+        /// <summary>Lengths of version 1's vectors: no proportions, no contacts.</summary>
+        public const int FirstVersionInputCount = 35, FirstVersionOutputCount = 3 + 6 * CanonicalSkeleton.JointCount;
+
+        /// <summary>First column of the contact logits in the output (version 2 on).</summary>
+        public const int ContactOffset = FirstVersionOutputCount;
+
+        /// <summary>Proportions of the mean training body (models' reference skeletons are near it).</summary>
+        public static readonly BodyProportions TypicalProportions = new BodyProportions(0.916f, 0.604f);
+        /// <summary>The canonical joints of the contact outputs, in order (the order of <see cref="FootContacts"/>).
+        /// </summary>
+        public static readonly IReadOnlyList<int> ContactJoints = new[]
+        {
+            CanonicalSkeleton.LeftFoot, CanonicalSkeleton.LeftToeBase,
+            CanonicalSkeleton.RightFoot, CanonicalSkeleton.RightToeBase,
+        };
 
         // Below this time step (seconds) two ticks are treated as one: velocities would be noise.
         const double k_MinTimeStep = 1e-6;
@@ -44,9 +71,17 @@ namespace TemporalIK.Core.Features
             new FeatureField("rightHand.rotation", 25, 6, "rotation6d", "heading"),
             new FeatureField("rightHand.velocity", 31, 3, "velocity", "heading"),
             new FeatureField("heading.yawRate", 34, 1, "yawRate", "world"),
+            new FeatureField("body.armSpan", 35, 1, "proportion", "body"),
+            new FeatureField("body.hipHeight", 36, 1, "proportion", "body"),
         };
 
-        static readonly FeatureField[] s_Outputs = BuildOutputs();
+        static readonly FeatureField[] s_FirstVersionInputs = s_Inputs.AsSpan(0, s_Inputs.Length - 2).ToArray(); // without body.*
+        static readonly FeatureField[] s_Outputs = BuildOutputs(true);
+        static readonly FeatureField[] s_FirstVersionOutputs = BuildOutputs(false);
+
+        readonly int m_Version;
+        readonly FeatureField[] m_Inputs, m_Outputs;
+        BodyProportions m_Proportions = TypicalProportions;
 
         readonly DeviceHold m_Hold = new DeviceHold();
         float m_BodySize = 1;
@@ -56,20 +91,51 @@ namespace TemporalIK.Core.Features
         Vector3 m_PreviousHead, m_PreviousLeft, m_PreviousRight;
         Heading m_Heading = new Heading(Vector3.Zero, 0);
 
+        /// <summary>The layout of this runtime's version (<see cref="Version"/>).</summary>
+        public HeadAlignedFeatureSet() : this(Version)
+        {
+        }
+
+        /// <summary>The layout of <paramref name="version"/>, <see cref="FirstVersion"/> to <see cref="Version"/>.</summary>
+        public HeadAlignedFeatureSet(int version)
+        {
+            if (version < FirstVersion || version > Version)
+                throw new ArgumentOutOfRangeException(nameof(version), version,
+                    $"feature layout \"{FeatureName}\" has versions {FirstVersion} to {Version}");
+            m_Version = version;
+            m_Inputs = version >= 2 ? s_Inputs : s_FirstVersionInputs;
+            m_Outputs = version >= 2 ? s_Outputs : s_FirstVersionOutputs;
+        }
+
         /// <inheritdoc/>
         public string Name => FeatureName;
 
-        /// <inheritdoc/>
-        public int InputSize => InputCount;
+        /// <summary>The layout version this instance encodes.</summary>
+        public int LayoutVersion => m_Version;
 
         /// <inheritdoc/>
-        public int OutputSize => OutputCount;
+        public int InputSize => m_Version >= 2 ? InputCount : FirstVersionInputCount;
 
         /// <inheritdoc/>
-        public IReadOnlyList<FeatureField> Inputs => s_Inputs;
+        public int OutputSize => m_Version >= 2 ? OutputCount : FirstVersionOutputCount;
 
         /// <inheritdoc/>
-        public IReadOnlyList<FeatureField> Outputs => s_Outputs;
+        public IReadOnlyList<FeatureField> Inputs => m_Inputs;
+
+        /// <inheritdoc/>
+        public IReadOnlyList<FeatureField> Outputs => m_Outputs;
+
+        /// <inheritdoc/>
+        public bool HasContacts => m_Version >= 2;
+
+        /// <inheritdoc/>
+        public BodyProportions Proportions
+        {
+            get => m_Proportions;
+            set => m_Proportions = value.ArmSpan > 0 ? value
+                : throw new ArgumentException("the proportions are unset (default); give an arm span and hip height",
+                    nameof(value));
+        }
 
         /// <inheritdoc/>
         public float BodySize
@@ -101,8 +167,8 @@ namespace TemporalIK.Core.Features
         /// <inheritdoc/>
         public void EncodeInput(in TrackerFrame frame, Span<float> input)
         {
-            if (input.Length < InputCount)
-                throw new ArgumentException($"the input vector needs {InputCount} entries", nameof(input));
+            if (input.Length < InputSize)
+                throw new ArgumentException($"the input vector needs {InputSize} entries", nameof(input));
             m_Hold.Apply(frame, m_BodySize, out var head, out var left, out var right);
             var heading = Heading.FromHead(head.Position, head.Rotation, m_HasPrevious ? m_PreviousYaw : 0);
             double dt = frame.Time - m_PreviousTime;
@@ -116,6 +182,11 @@ namespace TemporalIK.Core.Features
             EncodeHand(heading, left, m_PreviousLeft, lengthScale, velocityScale, input, 10);
             EncodeHand(heading, right, m_PreviousRight, lengthScale, velocityScale, input, 22);
             input[34] = moving ? (float)(Heading.WrapAngle(heading.Yaw - m_PreviousYaw) / dt) : 0;
+            if (m_Version >= 2)
+            {
+                input[35] = m_Proportions.ArmSpan;
+                input[36] = m_Proportions.HipHeight;
+            }
 
             m_Heading = heading;
             m_HasPrevious = true;
@@ -129,18 +200,20 @@ namespace TemporalIK.Core.Features
         /// <inheritdoc/>
         public void EncodeTarget(CanonicalPose pose, Span<float> target)
         {
-            if (target.Length < OutputCount)
-                throw new ArgumentException($"the target vector needs {OutputCount} entries", nameof(target));
+            if (target.Length < OutputSize)
+                throw new ArgumentException($"the target vector needs {OutputSize} entries", nameof(target));
             WriteVector(m_Heading.PointToLocal(pose.GlobalPositions[CanonicalSkeleton.Hips]) / m_BodySize, target, 0);
             for (int j = 0; j < CanonicalSkeleton.JointCount; j++)
                 Rotation6D.Write(m_Heading.RotationToLocal(pose.GlobalRotations[j]), target.Slice(3 + 6 * j, 6));
+            // Contact is a property of the motion around this tick, not of one pose: the data set builder labels it.
+            if (m_Version >= 2) target.Slice(ContactOffset, FootContacts.Count).Clear();
         }
 
         /// <inheritdoc/>
         public void DecodeOutput(ReadOnlySpan<float> output, CanonicalPose pose)
         {
-            if (output.Length < OutputCount)
-                throw new ArgumentException($"the output vector needs {OutputCount} entries", nameof(output));
+            if (output.Length < OutputSize)
+                throw new ArgumentException($"the output vector needs {OutputSize} entries", nameof(output));
             var hips = m_Heading.PointToWorld(new Vector3(output[0], output[1], output[2]) * m_BodySize);
             for (int j = 0; j < CanonicalSkeleton.JointCount; j++)
                 pose.GlobalRotations[j] = m_Heading.RotationToWorld(Rotation6D.Read(output.Slice(3 + 6 * j, 6)));
@@ -148,8 +221,22 @@ namespace TemporalIK.Core.Features
         }
 
         /// <inheritdoc/>
+        public void DecodeContacts(ReadOnlySpan<float> output, out FootContacts contacts)
+        {
+            contacts = default;
+            if (m_Version < 2) return;
+            if (output.Length < OutputSize)
+                throw new ArgumentException($"the output vector needs {OutputSize} entries", nameof(output));
+            for (int i = 0; i < FootContacts.Count; i++) contacts[i] = Logistic(output[ContactOffset + i]);
+            contacts.Known = true;
+        }
+
+        static float Logistic(float logit) => logit >= 0 ? 1 / (1 + MathF.Exp(-logit))
+            : MathF.Exp(logit) / (1 + MathF.Exp(logit));
+
+        /// <inheritdoc/>
         public JsonValue Describe() =>
-            FeatureLayout.Describe(this, Version, FeatureLayout.LengthsInBodySize, Array.Empty<int>(),
+            FeatureLayout.Describe(this, m_Version, FeatureLayout.LengthsInBodySize, Array.Empty<int>(),
                 Array.Empty<int>())
             .Set("heading",
                 "origin: the head device on the floor (x, 0, z); +Z: its facing on the floor, forward - up * forward.y")
@@ -170,14 +257,21 @@ namespace TemporalIK.Core.Features
             destination[offset + 2] = v.Z;
         }
 
-        static FeatureField[] BuildOutputs()
+        static FeatureField[] BuildOutputs(bool contacts)
         {
-            var fields = new FeatureField[1 + CanonicalSkeleton.JointCount];
-            fields[0] = new FeatureField("Hips.position", 0, 3, "position", "heading");
+            var fields = new List<FeatureField>(1 + CanonicalSkeleton.JointCount + FootContacts.Count)
+            {
+                new FeatureField("Hips.position", 0, 3, "position", "heading"),
+            };
             for (int j = 0; j < CanonicalSkeleton.JointCount; j++)
-                fields[1 + j] = new FeatureField(CanonicalSkeleton.JointNames[j] + ".rotation", 3 + 6 * j, 6,
-                    "rotation6d", "heading");
-            return fields;
+                fields.Add(new FeatureField(CanonicalSkeleton.JointNames[j] + ".rotation", 3 + 6 * j, 6,
+                    "rotation6d", "heading"));
+            if (contacts)
+                for (int i = 0; i < FootContacts.Count; i++)
+                    fields.Add(new FeatureField(CanonicalSkeleton.JointNames[ContactJoints[i]] + ".contact",
+                        ContactOffset + i, 1, "contactLogit", "none"));
+            return fields.ToArray();
         }
+
     }
 }

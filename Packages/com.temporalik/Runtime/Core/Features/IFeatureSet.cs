@@ -38,6 +38,15 @@ namespace TemporalIK.Core.Features
         /// </summary>
         float BodySize { get; set; }
 
+        /// <summary>
+        /// The wearer's proportions (arm span and hip height in head heights). Configurations with proportion inputs
+        /// feed them to the network every tick; the others keep them and ignore them.
+        /// </summary>
+        BodyProportions Proportions { get; set; }
+
+        /// <summary>Whether the outputs end with foot contact logits (<see cref="DecodeContacts"/>).</summary>
+        bool HasContacts { get; }
+
         /// <summary>Forgets the previous tick (start of a new sequence or after a pause).</summary>
         void Reset();
 
@@ -54,6 +63,12 @@ namespace TemporalIK.Core.Features
         /// Decodes an output vector of the same tick into <paramref name="pose"/> (locals, root, then FK).
         /// </summary>
         void DecodeOutput(ReadOnlySpan<float> output, CanonicalPose pose);
+
+        /// <summary>
+        /// The foot contact probabilities of an output vector; <see cref="FootContacts.Known"/> is false (and every
+        /// probability 0) for a configuration without contact outputs.
+        /// </summary>
+        void DecodeContacts(ReadOnlySpan<float> output, out FootContacts contacts);
 
         /// <summary>The layout object of model-format.md: name, version, sizes, fields, world x/z columns.</summary>
         JsonValue Describe();

@@ -119,6 +119,15 @@ namespace TemporalIK.Core.Features
         }
 
         /// <inheritdoc/>
+        public BodyProportions Proportions { get; set; } = HeadAlignedFeatureSet.TypicalProportions;
+
+        /// <inheritdoc/>
+        public bool HasContacts => false;
+
+        /// <inheritdoc/>
+        public void DecodeContacts(ReadOnlySpan<float> output, out FootContacts contacts) => contacts = default;
+
+        /// <inheritdoc/>
         public JsonValue Describe() =>
             FeatureLayout.Describe(this, Version, FeatureLayout.LengthsInMetres, s_WorldXZInput, s_WorldXZOutput)
             .Set("sincos",
