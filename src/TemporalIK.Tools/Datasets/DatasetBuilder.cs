@@ -9,6 +9,7 @@ using System.Threading;
 using System.Threading.Tasks;
 using TemporalIK.Core.Acclaim;
 using TemporalIK.Core.Bvh;
+using TemporalIK.Core.Evaluation;
 using TemporalIK.Core.Features;
 using TemporalIK.Core.Kinematics;
 using TemporalIK.Core.Retargeting;
@@ -34,6 +35,12 @@ namespace TemporalIK.Tools.Datasets
 
         /// <summary>File name of the targets array, one row per tick.</summary>
         public const string TargetsFile = "y.npy";
+
+        /// <summary>
+        /// File name of the bodies array: per sequence, the rest offsets of its own skeleton in its body sizes (x, y,
+        /// z of each canonical joint), so a training loss can place joints on each body rather than the reference.
+        /// </summary>
+        public const string BodiesFile = "bodies.npy";
 
         /// <summary>File name of the description: features, skeleton, sequences, augmentation, issues.</summary>
         public const string DescriptionFile = "dataset.json";
@@ -151,6 +158,7 @@ namespace TemporalIK.Tools.Datasets
 
             internal float[] Inputs;
             internal float[] Targets;
+            internal float[] Body;
         }
 
         /// <summary>What one file gave.</summary>
@@ -526,6 +534,7 @@ namespace TemporalIK.Tools.Datasets
                 Dropouts = TrackingLosses.Count(losses),
                 Inputs = new float[frames * inputs],
                 Targets = new float[frames * outputs],
+                Body = BodyRow(motion.Skeleton),
             };
             EncodeMotion(motion, set, synthesizer, pose, sequence.Inputs, sequence.Targets, losses);
             return sequence;
@@ -573,6 +582,40 @@ namespace TemporalIK.Tools.Datasets
                 set.EncodeInput(frame, inputs.AsSpan(f * ni, ni));
                 set.EncodeTarget(pose, targets.AsSpan(f * no, no));
             }
+            if (set.HasContacts) WriteContactLabels(motion, set, targets);
+        }
+
+        /// <summary>
+        /// The contact targets of a layout with contact logits: 1 where <see cref="FootContactLabels"/> finds the
+        /// joint planted in the motion, else 0, in the output columns of kind <c>contactLogit</c> (in their order).
+        /// </summary>
+        static void WriteContactLabels(SkeletalMotion motion, IFeatureSet set, float[] targets)
+        {
+            var labels = FootContactLabels.Label(motion, FootContactLabelSettings.Default);
+            int no = set.OutputSize, joint = 0;
+            foreach (var field in set.Outputs)
+            {
+                if (field.Kind != "contactLogit") continue;
+                if (joint >= FootContactLabels.JointCount)
+                    throw new InvalidOperationException($"the {set.Name} layout has more contact outputs than " +
+                        $"the {FootContactLabels.JointCount} labelled foot joints");
+                for (int f = 0; f < motion.FrameCount; f++)
+                    targets[f * no + field.Offset] = labels[f * FootContactLabels.JointCount + joint];
+                joint++;
+            }
+        }
+
+        static float[] BodyRow(Skeleton skeleton)
+        {
+            float size = BodySize.FromRestPose(skeleton);
+            var row = new float[3 * skeleton.JointCount];
+            for (int j = 0; j < skeleton.JointCount; j++)
+            {
+                row[3 * j] = skeleton.RestOffsets[j].X / size;
+                row[3 * j + 1] = skeleton.RestOffsets[j].Y / size;
+                row[3 * j + 2] = skeleton.RestOffsets[j].Z / size;
+            }
+            return row;
         }
 
         long Write(FileResult[] results)
@@ -583,8 +626,10 @@ namespace TemporalIK.Tools.Datasets
             var sequences = new List<Sequence>();
             var xPath = Path.Combine(output, InputsFile);
             var yPath = Path.Combine(output, TargetsFile);
+            var bodiesPath = Path.Combine(output, BodiesFile);
             using (var x = new NpyWriter(xPath, m_Layout.InputSize))
             using (var y = new NpyWriter(yPath, m_Layout.OutputSize))
+            using (var bodies = new NpyWriter(bodiesPath, 3 * CanonicalSkeleton.JointCount))
             {
                 foreach (var file in results)
                 {
@@ -594,7 +639,8 @@ namespace TemporalIK.Tools.Datasets
                         start += s.Length;
                         x.WriteRows(s.Inputs);
                         y.WriteRows(s.Targets);
-                        s.Inputs = s.Targets = null; // written: let the memory go
+                        bodies.WriteRows(s.Body);
+                        s.Inputs = s.Targets = s.Body = null; // written: let the memory go
                         sequences.Add(s);
                     }
                 }
@@ -602,7 +648,8 @@ namespace TemporalIK.Tools.Datasets
             var description = Describe(results, sequences, start);
             var jsonPath = Path.Combine(output, DescriptionFile);
             description.WriteFile(jsonPath);
-            return new FileInfo(xPath).Length + new FileInfo(yPath).Length + new FileInfo(jsonPath).Length;
+            return new FileInfo(xPath).Length + new FileInfo(yPath).Length + new FileInfo(bodiesPath).Length
+                + new FileInfo(jsonPath).Length;
         }
 
         JsonValue Describe(FileResult[] results, List<Sequence> sequences, long rows)
@@ -689,7 +736,16 @@ namespace TemporalIK.Tools.Datasets
                     .Set("minFrames", m_Options.MinFrames))
                 .Set("sources", sources)
                 .Set("sequences", list)
-                .Set("files", JsonValue.NewObject().Set("x", InputsFile).Set("y", TargetsFile))
+                .Set("files", JsonValue.NewObject().Set("x", InputsFile).Set("y", TargetsFile)
+                    .Set("bodies", BodiesFile))
+                .Set("contacts", JsonValue.NewObject()
+                    .Set("labels", "contactLogit targets: 1 where FootContactLabels finds the joint planted (height " +
+                        "over its local support and speed, relative to body size, with hysteresis and a minimum " +
+                        "duration), else 0")
+                    .Set("heightBand", FootContactLabelSettings.Default.HeightBand)
+                    .Set("speed", FootContactLabelSettings.Default.Speed)
+                    .Set("releaseFactor", FootContactLabelSettings.Default.ReleaseFactor)
+                    .Set("minContactSeconds", FootContactLabelSettings.Default.MinContactSeconds))
                 .Set("issues", issues)
                 .Set("builder", JsonValue.NewObject()
                     .Set("tool", "temporalik " + typeof(DatasetBuilder).Assembly.GetName().Version)
