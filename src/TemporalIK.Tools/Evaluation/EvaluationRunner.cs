@@ -76,6 +76,7 @@ namespace TemporalIK.Tools.Evaluation
             IReadOnlyList<IPoseEstimator> estimators)
         {
             float bodySize = BodySize.FromRestPose(truth.Skeleton);
+            float armSpan = BodyProportions.FromRestPose(truth.Skeleton).ArmSpan;
             var recording = m_Synthesizer.Synthesize(truth);
             var truthPose = new CanonicalPose(truth.Skeleton);
             var reposed = new CanonicalPose(truth.Skeleton);
@@ -85,6 +86,7 @@ namespace TemporalIK.Tools.Evaluation
             {
                 var estimator = estimators[e];
                 estimator.BodySize = bodySize;
+                if (estimator is IProportionsAware body) body.SetArmSpan(armSpan);
                 if (estimator is IScoringSkeletonAware aware)
                     aware.SetScoringSkeleton(Skeleton == EvaluationSkeleton.Performer ? truth.Skeleton : null);
                 estimator.Reset();

@@ -8,7 +8,7 @@ namespace TemporalIK.Tools.Evaluation
     /// <summary>
     /// The network through <see cref="PosePredictor"/>, stepped tick by tick with carried state, as at run time.
     /// </summary>
-    public sealed class ModelEstimator : IPoseEstimator
+    public sealed class ModelEstimator : IPoseEstimator, IProportionsAware
     {
         readonly PosePredictor m_Predictor;
 
@@ -27,6 +27,10 @@ namespace TemporalIK.Tools.Evaluation
 
         /// <summary>The predictor's body size.</summary>
         public float BodySize { set => m_Predictor.BodySize = value; }
+
+        /// <inheritdoc/>
+        public void SetArmSpan(float headHeights) =>
+            m_Predictor.Proportions = m_Predictor.Metadata.ReferenceProportions.WithArmSpan(headHeights);
 
         /// <inheritdoc/>
         public CanonicalPose Pose => m_Predictor.Pose;

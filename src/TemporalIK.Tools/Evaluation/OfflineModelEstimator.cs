@@ -11,7 +11,7 @@ namespace TemporalIK.Tools.Evaluation
     /// offline as a whole (segments side by side by default), then handed out tick by tick. What <c>temporalik
     /// predict</c> writes, scored like the stepped model.
     /// </summary>
-    public sealed class OfflineModelEstimator : IPoseEstimator, IRecordingAware
+    public sealed class OfflineModelEstimator : IPoseEstimator, IRecordingAware, IProportionsAware
     {
         readonly PosePredictor m_Predictor;
         SkeletalMotion m_Motion;
@@ -35,6 +35,10 @@ namespace TemporalIK.Tools.Evaluation
 
         /// <inheritdoc />
         public float BodySize { set => m_Predictor.BodySize = value; }
+
+        /// <inheritdoc/>
+        public void SetArmSpan(float headHeights) =>
+            m_Predictor.Proportions = m_Predictor.Metadata.ReferenceProportions.WithArmSpan(headHeights);
 
         /// <inheritdoc />
         public CanonicalPose Pose => m_Pose;

@@ -50,8 +50,8 @@ namespace TemporalIK.Tests.Datasets
                 out int yCols);
             Assert.That(json["formatVersion"].AsInt(), Is.EqualTo(1));
             Assert.That(json["frameRate"].AsDouble(), Is.EqualTo(50.0));
-            Assert.That(xCols, Is.EqualTo(json["inputSize"].AsInt()).And.EqualTo(35));
-            Assert.That(yCols, Is.EqualTo(json["outputSize"].AsInt()).And.EqualTo(129));
+            Assert.That(xCols, Is.EqualTo(json["inputSize"].AsInt()).And.EqualTo(37));
+            Assert.That(yCols, Is.EqualTo(json["outputSize"].AsInt()).And.EqualTo(133));
             Assert.That(xRows, Is.EqualTo(yRows).And.EqualTo((long)json["frames"].AsDouble()));
             Assert.That(x.All(float.IsFinite) && y.All(float.IsFinite), Is.True, "no NaN or infinity in the arrays");
 
@@ -102,9 +102,9 @@ namespace TemporalIK.Tests.Datasets
             int right = set.Inputs.First(f => f.Name == "rightHand.position").Offset;
             for (int f = 0; f < 200; f++)
             {
-                Assert.That(xm[f * 35 + left], Is.EqualTo(-x[f * 35 + right]).Within(1e-4f),
+                Assert.That(xm[f * 37 + left], Is.EqualTo(-x[f * 37 + right]).Within(1e-4f),
                     "mirrored left hand x = -right hand x");
-                Assert.That(xm[f * 35 + left + 1], Is.EqualTo(x[f * 35 + right + 1]).Within(1e-4f), "heights agree");
+                Assert.That(xm[f * 37 + left + 1], Is.EqualTo(x[f * 37 + right + 1]).Within(1e-4f), "heights agree");
             }
         }
 
@@ -241,7 +241,7 @@ namespace TemporalIK.Tests.Datasets
             Build(new DatasetOptions { Inputs = new[] { input }, Jobs = 1, Features = "paper" }, "paper");
             var json = JsonValue.ReadFile(Path.Combine(m_Work, "head", "dataset.json"));
             var map = json["positionMap"];
-            Assert.That(map["shape"].Items.Select(v => v.AsInt()), Is.EqualTo(new[] { 63, 192 }));
+            Assert.That(map["shape"].Items.Select(v => v.AsInt()), Is.EqualTo(new[] { 63, 196 }));
             var rows = map["rows"].Items.Select(v => v.AsInt()).ToArray();
             var columns = map["columns"].Items.Select(v => v.AsInt()).ToArray();
             var values = map["values"].Items.Select(v => (float)v.AsDouble()).ToArray();
@@ -264,7 +264,7 @@ namespace TemporalIK.Tests.Datasets
                 pose.SetFromMotion(motion, f);
                 set.EncodeInput(synthesizer.FromCanonicalPose(f / 50.0, pose.GlobalPositions, pose.GlobalRotations), x);
                 var mapped = new float[63];
-                OutputPositionMap.Extend(set, y.AsSpan(f * 129, 129), extended);
+                OutputPositionMap.Extend(set, y.AsSpan(f * 133, 133), extended);
                 for (int i = 0; i < values.Length; i++) mapped[rows[i]] += values[i] * extended[columns[i]];
                 for (int j = 0; j < 21; j++)
                 {
@@ -281,6 +281,54 @@ namespace TemporalIK.Tests.Datasets
         }
 
         [Test]
+        public void YawCopiesTakeBodiesOfTheAskedProportions_AndEachSequenceCarriesItsOwnBodyAndContacts()
+        {
+            var input = CopyTakes("cmu-val", count: 1);
+            Build(new DatasetOptions
+            {
+                Inputs = new[] { input }, YawCopies = 6, Jobs = 1, BoneScale = 0,
+                ArmSpanRange = (0.80f, 0.84f), HipHeightRange = (0.60f, 0.62f),
+            });
+            var json = JsonValue.ReadFile(Path.Combine(m_Work, "out", "dataset.json"));
+            var sequences = json["sequences"].Items.ToArray();
+            var bodies = NpyWriter.Read(Path.Combine(m_Work, "out", json["files"]["bodies"].AsString()),
+                out long rows, out int columns);
+            Assert.That(rows, Is.EqualTo(sequences.Length));
+            Assert.That(columns, Is.EqualTo(63), "x, y, z of each canonical joint's rest offset");
+            var own = BodyProportions.FromRestPose(
+                CanonicalMotionLoader.Load(Path.Combine(input, s_Takes[0])).Skeleton);
+            for (int i = 0; i < sequences.Length; i++)
+            {
+                var offsets = new System.Numerics.Vector3[21];
+                for (int j = 0; j < 21; j++)
+                    offsets[j] = new System.Numerics.Vector3(bodies[i * 63 + 3 * j], bodies[i * 63 + 3 * j + 1],
+                        bodies[i * 63 + 3 * j + 2]);
+                var body = CanonicalSkeleton.Create(offsets);
+                Assert.That(BodySize.FromRestPose(body), Is.EqualTo(1f).Within(1e-4f), "rows are in body sizes");
+                var shape = BodyProportions.FromRestPose(body);
+                Assert.That(shape.ArmSpan, Is.EqualTo((float)sequences[i]["armSpan"].AsDouble()).Within(1e-4f));
+                Assert.That(shape.HipHeight, Is.EqualTo((float)sequences[i]["hipHeight"].AsDouble()).Within(1e-4f));
+                bool copy = sequences[i]["yawDegrees"].AsDouble() != 0;
+                Assert.That(shape.ArmSpan, copy ? Is.InRange(0.80f - 1e-3f, 0.84f + 1e-3f)
+                    : Is.EqualTo(own.ArmSpan).Within(1e-4f), $"sequence {i}'s arm span");
+                Assert.That(shape.HipHeight, copy ? Is.InRange(0.60f - 1e-3f, 0.62f + 1e-3f)
+                    : Is.EqualTo(own.HipHeight).Within(1e-4f), $"sequence {i}'s hip height");
+            }
+
+            // Inputs carry each sequence's proportions; targets end with 0/1 contact labels, some of each.
+            var x = NpyWriter.Read(Path.Combine(m_Work, "out", "x.npy"), out _, out _);
+            var y = NpyWriter.Read(Path.Combine(m_Work, "out", "y.npy"), out long frames, out _);
+            int start = (int)sequences[3]["start"].AsDouble();
+            Assert.That(x[start * 37 + 35], Is.EqualTo((float)sequences[3]["armSpan"].AsDouble()).Within(1e-6f));
+            var contacts = Enumerable.Range(0, (int)frames).SelectMany(f => Enumerable.Range(129, 4)
+                .Select(c => y[f * 133 + c])).ToArray();
+            Assert.That(contacts.All(v => v == 0 || v == 1), Is.True);
+            Assert.That(contacts.Average(), Is.InRange(0.05, 0.95), "a walk has its feet down and up");
+            Assert.That(() => new DatasetBuilder(new DatasetOptions { ArmSpanRange = (0.2f, 0.9f) }),
+                Throws.ArgumentException.With.Message.Contains("--arm-span"));
+        }
+
+        [Test]
         public void ASimulatedTrackingLoss_ChangesTheInputsWhileItLasts_AndNeverTheTargets()
         {
             var path = Path.Combine(TestData.RequireData("cmu-val"), s_Takes[0]);
@@ -290,10 +338,10 @@ namespace TemporalIK.Tests.Datasets
             var losses = new byte[frames];
             for (int f = 20; f < 40; f++) losses[f] = 2; // the left hand, 0.4 s
             var set = new HeadAlignedFeatureSet();
-            var x = new float[frames * 35];
-            var y = new float[frames * 129];
-            var xl = new float[frames * 35];
-            var yl = new float[frames * 129];
+            var x = new float[frames * 37];
+            var y = new float[frames * 133];
+            var xl = new float[frames * 37];
+            var yl = new float[frames * 133];
             DatasetBuilder.EncodeMotion(resampled, set, new TrackerSynthesizer(),
                 new CanonicalPose(resampled.Skeleton), x, y);
             DatasetBuilder.EncodeMotion(resampled, set, new TrackerSynthesizer(), new CanonicalPose(resampled.Skeleton),
@@ -306,14 +354,14 @@ namespace TemporalIK.Tests.Datasets
             for (int f = 0; f < frames; f++)
             {
                 float difference = 0;
-                for (int c = 0; c < 35; c++)
-                    difference = Math.Max(difference, Math.Abs(xl[f * 35 + c] - x[f * 35 + c]));
+                for (int c = 0; c < 37; c++)
+                    difference = Math.Max(difference, Math.Abs(xl[f * 37 + c] - x[f * 37 + c]));
                 if (f < 20 || f > 40)
                     Assert.That(difference, Is.LessThan(1e-5f),
                         $"frame {f}: outside the loss the inputs are the clean ones");
                 if (f >= 25 && f < 40)
-                    Assert.That(Math.Abs(xl[f * 35 + left] - x[f * 35 + left])
-                        + Math.Abs(xl[f * 35 + left + 2] - x[f * 35 + left + 2]), Is.GreaterThan(1e-4f),
+                    Assert.That(Math.Abs(xl[f * 37 + left] - x[f * 37 + left])
+                        + Math.Abs(xl[f * 37 + left + 2] - x[f * 37 + left + 2]), Is.GreaterThan(1e-4f),
                         $"frame {f}: the lost hand is held, not seen");
             }
         }

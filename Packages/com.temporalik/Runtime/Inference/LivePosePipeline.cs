@@ -58,6 +58,8 @@ namespace TemporalIK.Inference
 
         BodyCalibration m_Calibration;
         float m_BodySize;
+        BodyProportions m_Proportions;
+        FootContacts m_Contacts;
         Skeleton m_Skeleton;
         Vector3 m_RestHeadFromHips;
 
@@ -187,9 +189,29 @@ namespace TemporalIK.Inference
             {
                 ThrowIfDisposed();
                 m_Calibration = value;
-                SetBodySize(value?.BodySize ?? Metadata.ReferenceBodySize);
+                SetBody(value);
             }
         }
+
+        /// <summary>
+        /// The avatar's proportions (arm span and hip height in head heights): the calibration's where measured, else
+        /// the model's reference. A model that takes them is fed them, and poses go on a skeleton of them.
+        /// </summary>
+        public BodyProportions Proportions
+        {
+            get => m_Proportions;
+            set
+            {
+                ThrowIfDisposed();
+                SetBodySize(m_BodySize, value);
+            }
+        }
+
+        /// <summary>
+        /// The network's foot contact probabilities of the last tick (<see cref="FootContacts.Known"/> false for a
+        /// model without contact outputs).
+        /// </summary>
+        public FootContacts Contacts => m_Contacts;
 
         /// <summary>
         /// The avatar's standing head height in metres (features are normalised by it; the skeleton is scaled to it).
@@ -200,7 +222,7 @@ namespace TemporalIK.Inference
             set
             {
                 ThrowIfDisposed();
-                SetBodySize(value);
+                SetBodySize(value, m_Proportions);
             }
         }
 
@@ -538,7 +560,7 @@ namespace TemporalIK.Inference
             m_Reader.Forget();
             m_Capture = null;
             m_Calibration = calibration;
-            SetBodySize(calibration?.BodySize ?? Metadata.ReferenceBodySize);
+            SetBody(calibration);
             ResetMotion();
         }
 
@@ -628,6 +650,7 @@ namespace TemporalIK.Inference
             if (ok)
             {
                 m_Features.DecodeOutput(output, m_Decoded);
+                m_Features.DecodeContacts(output, out m_Contacts);
                 ok = AllFinite(m_Decoded);
             }
             if (ok) PosePredictor.CopyPose(m_Decoded, m_Prediction);
@@ -707,7 +730,9 @@ namespace TemporalIK.Inference
         {
             m_Skeleton = m_ReferenceSkeleton;
             m_BodySize = Metadata.ReferenceBodySize;
+            m_Proportions = Metadata.ReferenceProportions;
             m_Features.BodySize = m_BodySize;
+            m_Features.Proportions = m_Proportions;
             m_RestHeadFromHips = RestHeadFromHips(m_Skeleton);
         }
 
@@ -737,18 +762,28 @@ namespace TemporalIK.Inference
             pose.ComputeGlobals();
         }
 
-        void SetBodySize(float value)
+        void SetBody(BodyCalibration calibration)
+        {
+            var reference = Metadata.ReferenceProportions;
+            SetBodySize(calibration?.BodySize ?? Metadata.ReferenceBodySize,
+                calibration?.ProportionsOr(reference) ?? reference);
+        }
+
+        void SetBodySize(float value, BodyProportions proportions)
         {
             if (!Core.Features.BodySize.IsPlausible(value))
                 throw new ArgumentOutOfRangeException(nameof(value), value,
                     "body size (standing head height) must be between 0.5 and 3 metres");
-            if (value == m_BodySize && m_Features.BodySize == value) return;
+            if (value == m_BodySize && m_Features.BodySize == value && proportions == m_Proportions) return;
             m_BodySize = value;
+            m_Proportions = proportions;
             m_Features.BodySize = value;
+            m_Features.Proportions = proportions;
             m_Guard.BodySize = value;
-            m_Skeleton = m_Crowd != null ? m_Crowd.SkeletonFor(value)
-                : value == Metadata.ReferenceBodySize ? m_ReferenceSkeleton
-                : ReferenceSkeleton.Scale(Metadata.ReferenceSkeleton, value);
+            bool reference = !Metadata.TakesProportions || proportions == Metadata.ReferenceProportions;
+            m_Skeleton = m_Crowd != null ? m_Crowd.SkeletonFor(value, proportions)
+                : value == Metadata.ReferenceBodySize && reference ? m_ReferenceSkeleton
+                : Metadata.SkeletonFor(value, proportions);
             m_RestHeadFromHips = RestHeadFromHips(m_Skeleton);
             m_Decoded.Skeleton = m_Skeleton;
             m_Prediction.Skeleton = m_Skeleton;

@@ -76,6 +76,40 @@ namespace TemporalIK.Inference
         /// <summary>The training bodies' mean body size in metres: the default before calibration.</summary>
         public float ReferenceBodySize { get; }
 
+        /// <summary>
+        /// The reference skeleton's proportions (arm span and hip height in head heights): what a wearer who measured
+        /// neither is taken to have.
+        /// </summary>
+        public BodyProportions ReferenceProportions => BodyProportions.FromRestPose(ReferenceSkeleton);
+
+        /// <summary>
+        /// Whether the network takes the wearer's proportions as inputs (layout fields of kind <c>proportion</c>);
+        /// only then are poses put on a skeleton of the wearer's proportions, as the network was trained.
+        /// </summary>
+        public bool TakesProportions
+        {
+            get
+            {
+                var inputs = Features["input"];
+                for (int i = 0; i < inputs.Count; i++)
+                    if (inputs[i].TryGet("kind", out var kind) && kind.Kind == JsonKind.String
+                        && kind.AsString() == "proportion")
+                        return true;
+                return false;
+            }
+        }
+
+        /// <summary>
+        /// The skeleton poses are put on for a wearer of <paramref name="bodySize"/> metres and
+        /// <paramref name="proportions"/>: the reference scaled to the body size, and reshaped to the proportions when
+        /// the network takes them (<see cref="TakesProportions"/>) and they differ from the reference's.
+        /// </summary>
+        public Skeleton SkeletonFor(float bodySize, BodyProportions proportions)
+        {
+            var scaled = Core.Features.ReferenceSkeleton.Scale(ReferenceSkeleton, bodySize);
+            return TakesProportions && proportions != ReferenceProportions ? proportions.Apply(scaled) : scaled;
+        }
+
         /// <summary>LSTM layers (<c>lstm.layers</c>, the graph's state tensors agree).</summary>
         public int Layers { get; }
 

@@ -81,6 +81,8 @@ namespace TemporalIK.Inference
             var decoder = Metadata.CreateFeatureSet();
             encoder.BodySize = m_BodySize;
             decoder.BodySize = m_BodySize;
+            encoder.Proportions = m_Proportions;
+            decoder.Proportions = m_Proportions;
             var pose = new CanonicalPose(m_Skeleton);
             var lastGood = new CanonicalPose(m_Skeleton);
             int fin = m_Lstm.InputSize, fout = m_Lstm.OutputSize;

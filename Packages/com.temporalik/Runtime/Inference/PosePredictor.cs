@@ -42,6 +42,7 @@ namespace TemporalIK.Inference
         BodyCalibration m_Calibration;
         Skeleton m_Skeleton;
         float m_BodySize;
+        BodyProportions m_Proportions;
         bool m_Disposed;
 
         /// <summary>Loads a model file.</summary>
@@ -73,6 +74,8 @@ namespace TemporalIK.Inference
                 m_Pose = new CanonicalPose(m_Skeleton);
                 m_Decoded = new CanonicalPose(m_Skeleton);
                 m_BodySize = Metadata.ReferenceBodySize;
+                m_Proportions = Metadata.ReferenceProportions;
+                m_Features.Proportions = m_Proportions;
                 Calibration = calibration;
             }
             catch
@@ -103,9 +106,31 @@ namespace TemporalIK.Inference
             {
                 ThrowIfDisposed();
                 m_Calibration = value;
-                BodySize = value?.BodySize ?? Metadata.ReferenceBodySize;
+                SetBody(value?.BodySize ?? Metadata.ReferenceBodySize,
+                    value?.ProportionsOr(Metadata.ReferenceProportions) ?? Metadata.ReferenceProportions);
             }
         }
+
+        /// <summary>
+        /// The wearer's proportions (arm span and hip height in head heights; from <see cref="Calibration"/>, the
+        /// model's reference where not measured). A model that takes them (<see cref="ModelDescription.TakesProportions"/>)
+        /// is fed them every tick and poses go on a skeleton of these proportions. Setting it allocates (the skeleton).
+        /// </summary>
+        public BodyProportions Proportions
+        {
+            get => m_Proportions;
+            set
+            {
+                ThrowIfDisposed();
+                SetBody(m_BodySize, value);
+            }
+        }
+
+        /// <summary>
+        /// The foot contact probabilities of the last tick; <see cref="FootContacts.Known"/> is false for a model
+        /// without contact outputs.
+        /// </summary>
+        public FootContacts Contacts { get; private set; }
 
         /// <summary>
         /// The wearer's standing head height in metres: features are normalised by it and the skeleton is the
@@ -117,21 +142,31 @@ namespace TemporalIK.Inference
             set
             {
                 ThrowIfDisposed();
-                if (!Core.Features.BodySize.IsPlausible(value))
-                    throw new ArgumentOutOfRangeException(nameof(value), value,
-                        "body size (standing head height) must be between 0.5 and 3 metres");
-                if (value == m_BodySize && m_Features.BodySize == value) return;
-                m_BodySize = value;
-                m_Features.BodySize = value;
-                m_Guard.BodySize = value;
-                m_Skeleton = ReferenceSkeleton.Scale(Metadata.ReferenceSkeleton, value);
-                m_Pose.Skeleton = m_Skeleton;
-                m_Decoded.Skeleton = m_Skeleton;
+                SetBody(value, m_Proportions);
             }
         }
 
+        void SetBody(float bodySize, BodyProportions proportions)
+        {
+            if (!Core.Features.BodySize.IsPlausible(bodySize))
+                throw new ArgumentOutOfRangeException(nameof(bodySize), bodySize,
+                    "body size (standing head height) must be between 0.5 and 3 metres");
+            if (bodySize == m_BodySize && m_Features.BodySize == bodySize && proportions == m_Proportions
+                && m_Skeleton != null)
+                return;
+            m_BodySize = bodySize;
+            m_Proportions = proportions;
+            m_Features.BodySize = bodySize;
+            m_Features.Proportions = proportions;
+            m_Guard.BodySize = bodySize;
+            m_Skeleton = Metadata.SkeletonFor(bodySize, proportions);
+            m_Pose.Skeleton = m_Skeleton;
+            m_Decoded.Skeleton = m_Skeleton;
+        }
+
         /// <summary>
-        /// The skeleton poses are on: the model's reference skeleton scaled to <see cref="BodySize"/>.
+        /// The skeleton poses are on: the model's reference skeleton scaled to <see cref="BodySize"/> (and shaped to
+        /// <see cref="Proportions"/> for a model that takes them).
         /// </summary>
         public Skeleton Skeleton => m_Skeleton;
 
@@ -195,6 +230,7 @@ namespace TemporalIK.Inference
                 m_Guard.Reset();
                 StepCount = 0;
                 Tracking = default;
+                Contacts = default;
             }
             finally
             {
@@ -273,6 +309,8 @@ namespace TemporalIK.Inference
                 return;
             }
             CopyPose(m_Decoded, m_Pose);
+            m_Features.DecodeContacts(output, out var contacts);
+            Contacts = contacts;
         }
 
         void Fault()

@@ -1,4 +1,5 @@
 using System;
+using TemporalIK.Core.Features;
 using TemporalIK.Core.Tracking;
 
 namespace TemporalIK.Core.Calibration
@@ -10,10 +11,11 @@ namespace TemporalIK.Core.Calibration
     public sealed class BodyCalibration
     {
         /// <summary>
-        /// A calibration from the three devices' offsets on their joints, the body size and the arm span.
+        /// A calibration from the three devices' offsets on their joints, the body size, the arm span (0: not
+        /// measured) and the hip height (0: not known, the usual case: a T-pose does not show it).
         /// </summary>
         public BodyCalibration(DeviceOffset head, DeviceOffset leftHand, DeviceOffset rightHand, float bodySize,
-            float armSpan)
+            float armSpan, float hipHeight = 0f)
         {
             if (!Features.BodySize.IsPlausible(bodySize))
                 throw new ArgumentOutOfRangeException(nameof(bodySize), bodySize,
@@ -21,11 +23,24 @@ namespace TemporalIK.Core.Calibration
             if (!(armSpan >= 0f && armSpan < 4f))
                 throw new ArgumentOutOfRangeException(nameof(armSpan), armSpan,
                     "arm span must be between 0 and 4 metres");
+            if (armSpan > 0 && !(armSpan / bodySize >= BodyProportions.MinArmSpan
+                && armSpan / bodySize <= BodyProportions.MaxArmSpan))
+                throw new ArgumentOutOfRangeException(nameof(armSpan), armSpan,
+                    $"an arm span of {armSpan:0.00} m is {armSpan / bodySize:0.00} head heights of {bodySize:0.00} m; " +
+                    $"expected {BodyProportions.MinArmSpan} to {BodyProportions.MaxArmSpan} (arms straight out in " +
+                    "the T-pose?)");
+            if (!(hipHeight == 0 || (hipHeight / bodySize >= BodyProportions.MinHipHeight
+                && hipHeight / bodySize <= BodyProportions.MaxHipHeight)))
+                throw new ArgumentOutOfRangeException(nameof(hipHeight), hipHeight,
+                    $"a hip height of {hipHeight:0.00} m is {hipHeight / bodySize:0.00} head heights of " +
+                    $"{bodySize:0.00} m; expected 0 (unknown) or {BodyProportions.MinHipHeight} to " +
+                    $"{BodyProportions.MaxHipHeight}");
             Head = head;
             LeftHand = leftHand;
             RightHand = rightHand;
             BodySize = bodySize;
             ArmSpan = armSpan;
+            HipHeight = hipHeight;
         }
 
         /// <summary>Where the headset sits on the Head joint.</summary>
@@ -45,6 +60,19 @@ namespace TemporalIK.Core.Calibration
 
         /// <summary>Distance between the two wrist joints in the T-pose, metres.</summary>
         public float ArmSpan { get; }
+
+        /// <summary>
+        /// Height of the hips joint above the floor standing, metres, or 0 where it is not known (a T-pose of the
+        /// three devices does not show it; a user may state it).
+        /// </summary>
+        public float HipHeight { get; }
+
+        /// <summary>
+        /// The body's proportions as a model takes them: the measured arm span and the stated hip height over the
+        /// body size, each taken from <paramref name="typical"/> (a model's reference body) where not measured.
+        /// </summary>
+        public BodyProportions ProportionsOr(BodyProportions typical) => new BodyProportions(
+            ArmSpan > 0 ? ArmSpan / BodySize : typical.ArmSpan, HipHeight > 0 ? HipHeight / BodySize : typical.HipHeight);
 
         /// <summary>Arm span over head height; a model skeleton's own ratio tells how far this user differs.</summary>
         public float ArmSpanRatio => ArmSpan / BodySize;

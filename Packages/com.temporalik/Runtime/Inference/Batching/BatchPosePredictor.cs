@@ -47,6 +47,8 @@ namespace TemporalIK.Inference.Batching
         readonly Skeleton m_ReferenceSkeleton;
         readonly Skeleton[] m_SkeletonCache;
         readonly float[] m_SkeletonSizes;
+        readonly BodyProportions[] m_SkeletonProportions;
+        readonly BodyProportions m_ReferenceProportions;
         int m_SkeletonNext;
         int m_Tier;
         AvatarSettings m_Defaults;
@@ -114,6 +116,8 @@ namespace TemporalIK.Inference.Batching
             m_ReferenceSkeleton = ReferenceSkeleton.Scale(Metadata.ReferenceSkeleton, Metadata.ReferenceBodySize);
             m_SkeletonCache = new Skeleton[2 * capacity];
             m_SkeletonSizes = new float[2 * capacity];
+            m_SkeletonProportions = new BodyProportions[2 * capacity];
+            m_ReferenceProportions = Metadata.ReferenceProportions;
             m_Slots = new AvatarSlot[capacity];
             m_Active = new AvatarSlot[capacity];
             m_RanRow = new bool[capacity];
@@ -323,16 +327,22 @@ namespace TemporalIK.Inference.Batching
         }
 
         /// <summary>
-        /// The reference skeleton scaled to a body size: shared by the avatars of that size, made once.
+        /// The reference skeleton scaled to a body size (and shaped to the proportions, for a model that takes them):
+        /// shared by the avatars of that body, made once.
         /// </summary>
-        internal Skeleton SkeletonFor(float bodySize)
+        internal Skeleton SkeletonFor(float bodySize, BodyProportions proportions)
         {
-            if (bodySize == Metadata.ReferenceBodySize) return m_ReferenceSkeleton;
+            if (!Metadata.TakesProportions) proportions = m_ReferenceProportions;
+            if (bodySize == Metadata.ReferenceBodySize && proportions == m_ReferenceProportions)
+                return m_ReferenceSkeleton;
             for (int i = 0; i < m_SkeletonCache.Length; i++)
-                if (m_SkeletonSizes[i] == bodySize && m_SkeletonCache[i] != null) return m_SkeletonCache[i];
-            var skeleton = ReferenceSkeleton.Scale(Metadata.ReferenceSkeleton, bodySize);
+                if (m_SkeletonSizes[i] == bodySize && m_SkeletonProportions[i] == proportions
+                    && m_SkeletonCache[i] != null)
+                    return m_SkeletonCache[i];
+            var skeleton = Metadata.SkeletonFor(bodySize, proportions);
             m_SkeletonCache[m_SkeletonNext] = skeleton;
             m_SkeletonSizes[m_SkeletonNext] = bodySize;
+            m_SkeletonProportions[m_SkeletonNext] = proportions;
             m_SkeletonNext = (m_SkeletonNext + 1) % m_SkeletonCache.Length;
             return skeleton;
         }

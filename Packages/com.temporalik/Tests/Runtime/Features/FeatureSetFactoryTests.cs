@@ -7,7 +7,7 @@ namespace TemporalIK.Tests.Features
 {
     public class FeatureSetFactoryTests
     {
-        [TestCase("head-aligned", 35, 129)]
+        [TestCase("head-aligned", 37, 133)]
         [TestCase("paper", 27, 129)]
         public void Describe_ThenCreateFromTheParsedText_RebuildsTheSameConfiguration(string name, int inputs,
             int outputs)
@@ -44,7 +44,18 @@ namespace TemporalIK.Tests.Features
             var layout = JsonValue.Parse(new HeadAlignedFeatureSet().Describe().ToJson());
             layout.Set("inputSize", 36);
             var e = Assert.Throws<JsonFormatException>(() => FeatureSetFactory.Create(layout));
-            Assert.That(e.Message, Does.Contain("inputSize 36").And.Contain("35"));
+            Assert.That(e.Message, Does.Contain("inputSize 36").And.Contain("37"));
+        }
+
+        [Test]
+        public void TheFirstVersion_StillReads_WithoutProportionsOrContacts()
+        {
+            var layout = JsonValue.Parse(new HeadAlignedFeatureSet(1).Describe().ToJson());
+            var set = FeatureSetFactory.Create(layout);
+            Assert.That(set.InputSize, Is.EqualTo(35));
+            Assert.That(set.OutputSize, Is.EqualTo(129));
+            Assert.That(set.HasContacts, Is.False);
+            Assert.That(set.Describe().ToJson(), Is.EqualTo(layout.ToJson()));
         }
 
         [Test]
@@ -59,9 +70,9 @@ namespace TemporalIK.Tests.Features
         [Test]
         public void ANewerVersion_IsRefused()
         {
-            var layout = new HeadAlignedFeatureSet().Describe().Set("version", 2);
+            var layout = new HeadAlignedFeatureSet().Describe().Set("version", 3);
             var e = Assert.Throws<JsonFormatException>(() => FeatureSetFactory.Create(layout));
-            Assert.That(e.Message, Does.Contain("version 2 is not supported"));
+            Assert.That(e.Message, Does.Contain("version 3 is not supported"));
         }
     }
 }

@@ -12,12 +12,50 @@ namespace TemporalIK.Tests.Features
         static readonly Skeleton s_Skeleton = CanonicalTestMotion.Skeleton();
 
         [Test]
-        public void Layout_Has35InputsAnd129Outputs()
+        public void Layout_Has37InputsAnd133Outputs_AndVersion1Has35And129()
         {
             var set = new HeadAlignedFeatureSet();
-            Assert.That(set.InputSize, Is.EqualTo(35));
-            Assert.That(set.OutputSize, Is.EqualTo(129));
+            Assert.That(set.InputSize, Is.EqualTo(37));
+            Assert.That(set.OutputSize, Is.EqualTo(133));
             AssertFieldsTile(set);
+            var first = new HeadAlignedFeatureSet(1);
+            Assert.That(first.InputSize, Is.EqualTo(35));
+            Assert.That(first.OutputSize, Is.EqualTo(129));
+            AssertFieldsTile(first);
+        }
+
+        [Test]
+        public void TheProportionsAreFedEveryTick_AndVersion1LeavesThemOut()
+        {
+            var set = new HeadAlignedFeatureSet { Proportions = new BodyProportions(0.85f, 0.62f) };
+            CanonicalTestMotion.Encode(set, CanonicalTestMotion.Motion(s_Skeleton, 3), out var inputs, out _);
+            for (int f = 0; f < 3; f++)
+            {
+                Assert.That(inputs[f * 37 + 35], Is.EqualTo(0.85f));
+                Assert.That(inputs[f * 37 + 36], Is.EqualTo(0.62f));
+            }
+            Assert.That(set.Inputs[set.Inputs.Count - 2].Name, Is.EqualTo("body.armSpan"));
+            Assert.That(set.Inputs[set.Inputs.Count - 1].Name, Is.EqualTo("body.hipHeight"));
+        }
+
+        [Test]
+        public void ContactLogitsDecodeToProbabilities_InFootContactsOrder()
+        {
+            var set = new HeadAlignedFeatureSet();
+            var output = new float[set.OutputSize];
+            output[HeadAlignedFeatureSet.ContactOffset] = 0;
+            output[HeadAlignedFeatureSet.ContactOffset + 1] = 20;
+            output[HeadAlignedFeatureSet.ContactOffset + 2] = -20;
+            output[HeadAlignedFeatureSet.ContactOffset + 3] = MathF.Log(3);
+            set.DecodeContacts(output, out var contacts);
+            Assert.That(contacts.Known, Is.True);
+            Assert.That(contacts.LeftHeel, Is.EqualTo(0.5f).Within(1e-6f));
+            Assert.That(contacts.LeftToe, Is.EqualTo(1f).Within(1e-6f));
+            Assert.That(contacts.RightHeel, Is.EqualTo(0f).Within(1e-6f));
+            Assert.That(contacts.RightToe, Is.EqualTo(0.75f).Within(1e-6f));
+            Assert.That(set.Outputs[set.Outputs.Count - 4].Name, Is.EqualTo("LeftFoot.contact"));
+            new HeadAlignedFeatureSet(1).DecodeContacts(new float[129], out var none);
+            Assert.That(none.Known, Is.False);
         }
 
         [TestCase(0.7f, 3f, -5f)]

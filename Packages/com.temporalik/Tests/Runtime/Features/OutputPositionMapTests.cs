@@ -31,9 +31,9 @@ namespace TemporalIK.Tests.Features
             var layout = new HeadAlignedFeatureSet();
             var map = OutputPositionMap.Create(layout, CanonicalTestMotion.Skeleton(), 1.6f);
             Assert.That(OutputPositionMap.RowCount, Is.EqualTo(63));
-            Assert.That(OutputPositionMap.ExtendedSize(layout), Is.EqualTo(129 + 63),
+            Assert.That(OutputPositionMap.ExtendedSize(layout), Is.EqualTo(133 + 63),
                 "the outputs, then each joint's third rotation column");
-            Assert.That(map.Length, Is.EqualTo(63 * 192));
+            Assert.That(map.Length, Is.EqualTo(63 * 196));
         }
 
         [Test]

@@ -58,7 +58,10 @@ namespace TemporalIK.Tests.Inference
         {
             // make_fixtures.py builds the models from these files; they must not drift from the C# encoders.
             var file = JsonValue.Parse(File.ReadAllText(ModelFixtures.PathOf(name + ".layout.json")));
-            Assert.That(file.ToJson(false), Is.EqualTo(FeatureSetFactory.Create(name).Describe().ToJson(false)),
+            // The head-aligned fixture keeps version 1, so the fixture models also prove older models still run.
+            var set = name == "head-aligned" ? new HeadAlignedFeatureSet(file["version"].AsInt())
+                : FeatureSetFactory.Create(name);
+            Assert.That(file.ToJson(false), Is.EqualTo(set.Describe().ToJson(false)),
                 "refresh the layout file and rerun make_fixtures.py");
         }
 
