@@ -33,6 +33,7 @@ def main(argv=None):
     import numpy as np
     import torch
     from temporalik_train.dataset import load_layout
+    from temporalik_train.init_from_model import sources_of
     from temporalik_train.model_format import export_model
     from temporalik_train.model import TemporalIKNet
 
@@ -53,7 +54,9 @@ def main(argv=None):
         layout = state["layout"]
         training = state.get("training") or {"epochs": state["epoch"], "seconds": state["seconds"],
                                              "config": state["config"], "partial": True}
-        sources = set()
+        if state.get("fineTunedFrom") and "fineTunedFrom" not in training:
+            training["fineTunedFrom"] = state["fineTunedFrom"]
+        sources = sources_of(training)   # a fine-tuned model's base's libraries
         for part in training.get("data", {}).get("train", []):
             path = os.path.join(part["path"], "dataset.json")
             if os.path.isfile(path):

@@ -3,6 +3,7 @@
 
     /usr/bin/python3 -s training/train.py --train DIR --val DIR [--val DIR2] --out DIR --config default
     /usr/bin/python3 -s training/train.py --smoke --train DIR --val DIR --out DIR   # seconds, for CI
+    /usr/bin/python3 -s training/train.py --init MODEL.onnx --train DIR --val DIR --out DIR   # fine-tune MODEL
 See training/README.md."""
 
 import argparse
@@ -39,7 +40,15 @@ def parse(argv):
     p.add_argument("--threads", type=int, default=int(os.environ.get("TEMPORALIK_THREADS", "1")),
                    help="torch threads per process (default 1; the machine is shared)")
     p.add_argument("--resume", action="store_true", help="continue from OUT/checkpoint-last.pt")
+    p.add_argument("--init", metavar="MODEL",
+                   help="fine-tune: start from this model (an .onnx exported by this package, or a checkpoint .pt) "
+                        "with its layers, hidden size, feature layout and frozen normalisation; the learning rate is "
+                        "the config's / 10 unless --lr is given")
+    p.add_argument("--freeze-layers", type=int, default=0, metavar="N",
+                   help="with --init: the first N LSTM layers keep the base model's weights")
     a = p.parse_args(argv)
+    if a.freeze_layers and not a.init:
+        p.error("--freeze-layers needs --init")
     if a.smoke:
         a.config = "smoke"
     return a
@@ -50,10 +59,11 @@ def main(argv=None):
     from temporalik_train import threads
     threads.limit(args.threads)
     from temporalik_train.dataset import DataSetError
+    from temporalik_train.init_from_model import ModelFileError
     from temporalik_train.trainer import train
     try:
         train(args)
-    except DataSetError as e:
+    except (DataSetError, ModelFileError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
     return 0

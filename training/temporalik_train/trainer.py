@@ -16,7 +16,7 @@ import torch.distributed as dist
 from torch.nn.parallel import DistributedDataParallel
 from torch.utils.data import DataLoader, DistributedSampler
 
-from . import configs
+from . import configs, init_from_model
 from .dataset import DataSet, merged, normalisation
 from .model_format import export_model
 from .model import TemporalIKNet
@@ -345,7 +345,10 @@ class Trainer:
         t_setup = time.time()
         self.args, self.ddp = args, ddp
         self.log = print if ddp.main else (lambda *a, **k: None)
-        self.cfg = cfg = config_from(args)
+        # --init: fine-tuning a base model, whose shape, layout and normalisation the run keeps.
+        self.base = init_from_model.load(args.init) if getattr(args, "init", None) else None
+        self.freeze_layers = getattr(args, "freeze_layers", None) or 0
+        self.cfg = cfg = config_from(args) if self.base is None else self.base.configure(config_from(args), args)
         seed_everything(args.seed)
         os.makedirs(args.out, exist_ok=True)
         self.data = TrainingData(args.train, args.val, cfg, ddp.world, getattr(args, "select_on", None))
@@ -366,8 +369,15 @@ class Trainer:
     def _build_network(self):
         """The network with the training set's normalisation, its optimiser, schedule, loss terms and average."""
         cfg, train = self.cfg, self.data.train
-        stats = normalisation(train, cfg.translation if not train.world_xz.empty else 0.0)
-        self.net = TemporalIKNet(train.input_size, train.output_size, cfg.layers, cfg.hidden, cfg.dropout, *stats)
+        if self.base is not None:
+            self.base.check_layout(train)
+            self.net = self.base.network(cfg.dropout, self.freeze_layers)
+            stats = self.base.normalisation()
+            self.log(self.base.describe(cfg, self.freeze_layers))
+        else:
+            stats = normalisation(train, cfg.translation if not train.world_xz.empty else 0.0)
+            self.net = TemporalIKNet(train.input_size, train.output_size, cfg.layers, cfg.hidden, cfg.dropout,
+                                     *stats)
         self.model = DistributedDataParallel(self.net.core) if self.ddp.enabled else self.net.core
         self.opt = torch.optim.Adam(self.net.core.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
         self.sched = (torch.optim.lr_scheduler.ReduceLROnPlateau(self.opt, factor=0.5, patience=cfg.plateau_patience,
@@ -539,6 +549,11 @@ class Trainer:
 
     # --- checkpoints and early stopping ---
 
+    def layout(self):
+        """What the checkpoints and the exported metadata copy: the data set's, or when fine-tuning the base model's
+        (the same features; its reference skeleton)."""
+        return self.data.layout() if self.base is None else self.base.layout_for(self.data.layout())
+
     def save_checkpoint(self, epoch, elapsed, trained, improved):
         """checkpoint-last.pt every epoch and checkpoint-best.pt when the criterion improved: the network (the
         average when averaging, with the trained weights beside it), optimiser, schedule, history and layout."""
@@ -546,9 +561,11 @@ class Trainer:
                  "scheduler": self.sched.state_dict() if self.sched is not None else None,
                  "epoch": epoch, "best": self.best, "best_epoch": self.best_epoch, "history": self.history,
                  "seconds": elapsed, "config": self.cfg.to_dict(), "hyper": self.net.hyperparameters(),
-                 "layout": self.data.layout()}
+                 "layout": self.layout()}
         if self.average is not None:
             state.update(trained=trained, average=self.average.state_dict())
+        if self.base is not None:
+            state["fineTunedFrom"] = self.base.record(self.freeze_layers)
         torch.save(state, self.ckpt_last)
         if improved:
             torch.save(state, self.ckpt_best)
@@ -604,12 +621,15 @@ class Trainer:
             "torch": torch.__version__,
             "parameters": net.parameter_count(),
         }
+        if self.base is not None:
+            training["fineTunedFrom"] = self.base.record(self.freeze_layers)
         state["training"] = training
         torch.save(state, self.ckpt_best)
         onnx_path = os.path.join(self.args.out, "model.onnx")
         reference = self.data.val_sets[0] if self.data.val_sets else self.data.train
-        export_info = export_model(net, self.data.layout(), training, self.data.train.libraries(), onnx_path,
-                                   reference_x=reference.x)
+        # A fine-tuned model's weights also come from its base model's data: both are credited.
+        sources = self.data.train.libraries() | init_from_model.sources_of(training)
+        export_info = export_model(net, self.layout(), training, sources, onnx_path, reference_x=reference.x)
         summary = dict(training, model=onnx_path, onnxBytes=export_info["bytes"])
         with open(os.path.join(self.args.out, "summary.json"), "w") as f:
             json.dump(summary, f, indent=2)
