@@ -215,6 +215,9 @@ namespace TemporalIK.Tests.Tools
             };
             start.ArgumentList.Add("-s");
             foreach (var a in args) start.ArgumentList.Add(a);
+            // The CLI built beside these tests: tests/test_init_from_model.py runs the shipped model through it.
+            if (Environment.GetEnvironmentVariable("TEMPORALIK_CLI") == null)
+                start.Environment["TEMPORALIK_CLI"] = typeof(Program).Assembly.Location;
             try
             {
                 using var p = Process.Start(start);
