@@ -151,10 +151,10 @@ class BaseModel:
         for key in mine:
             found = first_difference(mine[key], data[key], key)
             if found:
-                field, mine, theirs = found
+                field, model_value, data_value = found
                 raise DataSetError(
                     f"{dataset.json_path}: its layout differs from the base model's ({self.path}) at {field}: "
-                    f"the model has {_short(mine)}, the data set {_short(theirs)}. Fine-tuning keeps the model's "
+                    f"the model has {_short(model_value)}, the data set {_short(data_value)}. Fine-tuning keeps the model's "
                     "layout; build the data set with the features the model was trained on")
 
     def layout_for(self, data_layout):
