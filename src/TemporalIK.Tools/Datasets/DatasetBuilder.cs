@@ -9,6 +9,7 @@ using System.Threading;
 using System.Threading.Tasks;
 using TemporalIK.Core.Acclaim;
 using TemporalIK.Core.Bvh;
+using TemporalIK.Core.Evaluation;
 using TemporalIK.Core.Features;
 using TemporalIK.Core.Kinematics;
 using TemporalIK.Core.Retargeting;
@@ -34,6 +35,12 @@ namespace TemporalIK.Tools.Datasets
 
         /// <summary>File name of the targets array, one row per tick.</summary>
         public const string TargetsFile = "y.npy";
+
+        /// <summary>
+        /// File name of the bodies array: per sequence, the rest offsets of its own skeleton in its body sizes (x, y,
+        /// z of each canonical joint), so a training loss can place joints on each body rather than the reference.
+        /// </summary>
+        public const string BodiesFile = "bodies.npy";
 
         /// <summary>File name of the description: features, skeleton, sequences, augmentation, issues.</summary>
         public const string DescriptionFile = "dataset.json";
@@ -71,8 +78,18 @@ namespace TemporalIK.Tools.Datasets
                 throw new ArgumentException(
                     $"--dropouts must be 0 or more per minute, found {options.DropoutsPerMinute}");
             }
+            CheckRange(options.ArmSpanRange, BodyProportions.MinArmSpan, BodyProportions.MaxArmSpan, "--arm-span");
+            CheckRange(options.HipHeightRange, BodyProportions.MinHipHeight, BodyProportions.MaxHipHeight,
+                "--hip-height");
             if (!(options.BoneScale >= 0) || options.BoneScale >= 0.5f)
                 throw new ArgumentException($"the bone scale must be in [0, 0.5), found {options.BoneScale}");
+        }
+
+        static void CheckRange((float Min, float Max)? range, float min, float max, string option)
+        {
+            if (range.HasValue && !(range.Value.Min >= min && range.Value.Max <= max && range.Value.Min <= range.Value.Max))
+                throw new ArgumentException(
+                    $"{option} {range.Value.Min}:{range.Value.Max} is not a range within {min}:{max} head heights");
         }
 
         /// <summary>
@@ -121,6 +138,9 @@ namespace TemporalIK.Tools.Datasets
             /// <summary>Standing head height of the sequence's body, metres.</summary>
             public float BodySize { get; set; }
 
+            /// <summary>The proportions of the sequence's body (its rest pose).</summary>
+            public BodyProportions Proportions { get; set; }
+
             /// <summary>Whether this is the mirror image of the take.</summary>
             public bool Mirrored { get; set; }
 
@@ -138,6 +158,7 @@ namespace TemporalIK.Tools.Datasets
 
             internal float[] Inputs;
             internal float[] Targets;
+            internal float[] Body;
         }
 
         /// <summary>What one file gave.</summary>
@@ -421,6 +442,7 @@ namespace TemporalIK.Tools.Datasets
             CanonicalPose pose)
         {
             var factors = new float[CanonicalSkeleton.JointCount];
+            var shape = new float[CanonicalSkeleton.JointCount];
             for (int copy = 0; copy <= m_Options.YawCopies; copy++)
             {
                 var variant = motion;
@@ -437,6 +459,15 @@ namespace TemporalIK.Tools.Datasets
                         factors[j] = twin < j
                             ? factors[twin]
                             : 1 + m_Options.BoneScale * (float)(2 * random.NextDouble() - 1);
+                    }
+                    // Drawn only when asked for, so builds without new bodies keep their random stream.
+                    if (m_Options.ArmSpanRange.HasValue || m_Options.HipHeightRange.HasValue)
+                    {
+                        var own = BodyProportions.FromRestPose(motion.Skeleton);
+                        var body = new BodyProportions(Draw(m_Options.ArmSpanRange, own.ArmSpan, random),
+                            Draw(m_Options.HipHeightRange, own.HipHeight, random));
+                        body.Factors(motion.Skeleton, shape);
+                        for (int j = 0; j < factors.Length; j++) factors[j] *= shape[j];
                     }
                     // Drawn only when the range is open, so builds without speed changes keep their random stream.
                     if (m_Options.SpeedMax > m_Options.SpeedMin)
@@ -466,6 +497,10 @@ namespace TemporalIK.Tools.Datasets
             }
         }
 
+        // A value uniform in the range, or the body's own where no range is given.
+        static float Draw((float Min, float Max)? range, float own, Random random) =>
+            range.HasValue ? range.Value.Min + (float)random.NextDouble() * (range.Value.Max - range.Value.Min) : own;
+
         /// <summary>
         /// The take played <paramref name="speed"/> times as fast, at the model's rate: sampled every speed / rate
         /// seconds of capture.
@@ -491,6 +526,7 @@ namespace TemporalIK.Tools.Datasets
                 SourceEnd = sourceEnd,
                 Length = frames,
                 BodySize = BodySize.FromRestPose(motion.Skeleton),
+                Proportions = BodyProportions.FromRestPose(motion.Skeleton),
                 Mirrored = mirrored,
                 YawDegrees = yaw,
                 Scale = scale,
@@ -498,6 +534,7 @@ namespace TemporalIK.Tools.Datasets
                 Dropouts = TrackingLosses.Count(losses),
                 Inputs = new float[frames * inputs],
                 Targets = new float[frames * outputs],
+                Body = BodyRow(motion.Skeleton),
             };
             EncodeMotion(motion, set, synthesizer, pose, sequence.Inputs, sequence.Targets, losses);
             return sequence;
@@ -524,6 +561,7 @@ namespace TemporalIK.Tools.Datasets
             int ni = set.InputSize, no = set.OutputSize;
             set.Reset();
             set.BodySize = BodySize.FromRestPose(motion.Skeleton);
+            set.Proportions = BodyProportions.FromRestPose(motion.Skeleton);
             var guard = losses != null ? new TrackerInputGuard(set.BodySize) : null;
             for (int f = 0; f < motion.FrameCount; f++)
             {
@@ -544,6 +582,40 @@ namespace TemporalIK.Tools.Datasets
                 set.EncodeInput(frame, inputs.AsSpan(f * ni, ni));
                 set.EncodeTarget(pose, targets.AsSpan(f * no, no));
             }
+            if (set.HasContacts) WriteContactLabels(motion, set, targets);
+        }
+
+        /// <summary>
+        /// The contact targets of a layout with contact logits: 1 where <see cref="FootContactLabels"/> finds the
+        /// joint planted in the motion, else 0, in the output columns of kind <c>contactLogit</c> (in their order).
+        /// </summary>
+        static void WriteContactLabels(SkeletalMotion motion, IFeatureSet set, float[] targets)
+        {
+            var labels = FootContactLabels.Label(motion, FootContactLabelSettings.Default);
+            int no = set.OutputSize, joint = 0;
+            foreach (var field in set.Outputs)
+            {
+                if (field.Kind != "contactLogit") continue;
+                if (joint >= FootContactLabels.JointCount)
+                    throw new InvalidOperationException($"the {set.Name} layout has more contact outputs than " +
+                        $"the {FootContactLabels.JointCount} labelled foot joints");
+                for (int f = 0; f < motion.FrameCount; f++)
+                    targets[f * no + field.Offset] = labels[f * FootContactLabels.JointCount + joint];
+                joint++;
+            }
+        }
+
+        static float[] BodyRow(Skeleton skeleton)
+        {
+            float size = BodySize.FromRestPose(skeleton);
+            var row = new float[3 * skeleton.JointCount];
+            for (int j = 0; j < skeleton.JointCount; j++)
+            {
+                row[3 * j] = skeleton.RestOffsets[j].X / size;
+                row[3 * j + 1] = skeleton.RestOffsets[j].Y / size;
+                row[3 * j + 2] = skeleton.RestOffsets[j].Z / size;
+            }
+            return row;
         }
 
         long Write(FileResult[] results)
@@ -554,8 +626,10 @@ namespace TemporalIK.Tools.Datasets
             var sequences = new List<Sequence>();
             var xPath = Path.Combine(output, InputsFile);
             var yPath = Path.Combine(output, TargetsFile);
+            var bodiesPath = Path.Combine(output, BodiesFile);
             using (var x = new NpyWriter(xPath, m_Layout.InputSize))
             using (var y = new NpyWriter(yPath, m_Layout.OutputSize))
+            using (var bodies = new NpyWriter(bodiesPath, 3 * CanonicalSkeleton.JointCount))
             {
                 foreach (var file in results)
                 {
@@ -565,7 +639,8 @@ namespace TemporalIK.Tools.Datasets
                         start += s.Length;
                         x.WriteRows(s.Inputs);
                         y.WriteRows(s.Targets);
-                        s.Inputs = s.Targets = null; // written: let the memory go
+                        bodies.WriteRows(s.Body);
+                        s.Inputs = s.Targets = s.Body = null; // written: let the memory go
                         sequences.Add(s);
                     }
                 }
@@ -573,7 +648,8 @@ namespace TemporalIK.Tools.Datasets
             var description = Describe(results, sequences, start);
             var jsonPath = Path.Combine(output, DescriptionFile);
             description.WriteFile(jsonPath);
-            return new FileInfo(xPath).Length + new FileInfo(yPath).Length + new FileInfo(jsonPath).Length;
+            return new FileInfo(xPath).Length + new FileInfo(yPath).Length + new FileInfo(bodiesPath).Length
+                + new FileInfo(jsonPath).Length;
         }
 
         JsonValue Describe(FileResult[] results, List<Sequence> sequences, long rows)
@@ -596,6 +672,8 @@ namespace TemporalIK.Tools.Datasets
                     .Set("sourceFrameRate", r.SourceFrameRate)
                     .Set("sourceFrames", r.SourceFrames)
                     .Set("bodySize", BodySize.FromRestPose(r.Skeleton))
+                    .Set("armSpan", BodyProportions.FromRestPose(r.Skeleton).ArmSpan)
+                    .Set("hipHeight", BodyProportions.FromRestPose(r.Skeleton).HipHeight)
                     .Set("sequences", r.Sequences.Count)
                     .Set("frames", r.Rows));
 
@@ -609,6 +687,8 @@ namespace TemporalIK.Tools.Datasets
                     .Set("start", (double)s.Start)
                     .Set("length", s.Length)
                     .Set("bodySize", s.BodySize)
+                    .Set("armSpan", s.Proportions.ArmSpan)
+                    .Set("hipHeight", s.Proportions.HipHeight)
                     .Set("mirrored", s.Mirrored)
                     .Set("yawDegrees", Math.Round(s.YawDegrees, 3))
                     .Set("scale", s.Scale)
@@ -642,6 +722,12 @@ namespace TemporalIK.Tools.Datasets
                     .Set("speed", JsonValue.FromFloats(new[] { m_Options.SpeedMin, m_Options.SpeedMax }))
                     .Set("dropoutsPerMinute", m_Options.DropoutsPerMinute)
                     .Set("boneScale", m_Options.BoneScale)
+                    .Set("armSpan", RangeJson(m_Options.ArmSpanRange))
+                    .Set("hipHeight", RangeJson(m_Options.HipHeightRange))
+                    .Set("bodies", "with armSpan or hipHeight ranges, each yaw copy is first reshaped to proportions " +
+                        "uniform in them (head heights; the take's own where none is given): upper arms and forearms " +
+                        "to the arm span, thighs and shins to the hip height, the spine keeping the head height " +
+                        "(BodyProportions.Factors); boneScale then varies each bone")
                     .Set("online", "x/z translation is left to the trainer (features.worldXZ)"))
                 .Set("repairs", JsonValue.NewObject()
                     .Set("rootJumpSpeed", m_Options.JumpSpeed)
@@ -650,7 +736,16 @@ namespace TemporalIK.Tools.Datasets
                     .Set("minFrames", m_Options.MinFrames))
                 .Set("sources", sources)
                 .Set("sequences", list)
-                .Set("files", JsonValue.NewObject().Set("x", InputsFile).Set("y", TargetsFile))
+                .Set("files", JsonValue.NewObject().Set("x", InputsFile).Set("y", TargetsFile)
+                    .Set("bodies", BodiesFile))
+                .Set("contacts", JsonValue.NewObject()
+                    .Set("labels", "contactLogit targets: 1 where FootContactLabels finds the joint planted (height " +
+                        "over its local support and speed, relative to body size, with hysteresis and a minimum " +
+                        "duration), else 0")
+                    .Set("heightBand", FootContactLabelSettings.Default.HeightBand)
+                    .Set("speed", FootContactLabelSettings.Default.Speed)
+                    .Set("releaseFactor", FootContactLabelSettings.Default.ReleaseFactor)
+                    .Set("minContactSeconds", FootContactLabelSettings.Default.MinContactSeconds))
                 .Set("issues", issues)
                 .Set("builder", JsonValue.NewObject()
                     .Set("tool", "temporalik " + typeof(DatasetBuilder).Assembly.GetName().Version)
@@ -687,6 +782,9 @@ namespace TemporalIK.Tools.Datasets
                 .Set("columns", JsonValue.FromInts(columns.ToArray()))
                 .Set("values", JsonValue.FromFloats(values.ToArray()));
         }
+
+        static JsonValue RangeJson((float Min, float Max)? range) =>
+            range.HasValue ? JsonValue.FromFloats(new[] { range.Value.Min, range.Value.Max }) : JsonValue.Null();
 
         static Skeleton MirroredSkeleton(Skeleton skeleton)
         {
