@@ -27,9 +27,9 @@ namespace TemporalIK.Editor
     [HelpURL(HelpUrls.Api + "#posemodelasset")]
     public sealed class OnnxModelImporter : ScriptedImporter
     {
-        // The package version (0.5.0 as 500): the checks are the runtime's, which a new release may change, so every
+        // The package version (0.6.0 as 600): the checks are the runtime's, which a new release may change, so every
         // release re-imports the models and no message of an older version stays (a repository test keeps it so).
-        const int Version = 500;
+        const int Version = 600;
 
         /// <summary>Identifier of the imported model object; stable across reimports.</summary>
         public const string ModelIdentifier = "model";

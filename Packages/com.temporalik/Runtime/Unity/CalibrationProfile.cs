@@ -18,8 +18,13 @@ namespace TemporalIK.Unity
             "above the floor), metres.")]
         float m_BodySize = 1.6f;
 
-        [SerializeField, Tooltip("Wrist-to-wrist distance in the T-pose, metres (0: unknown).")]
+        [SerializeField, Tooltip("Wrist-to-wrist distance in the T-pose, metres (0: unknown). Models that take body " +
+            "proportions use it.")]
         float m_ArmSpan;
+
+        [SerializeField, Tooltip("Height of the hips joint above the floor standing, metres (0: unknown, the model's " +
+            "typical proportion). The T-pose does not show it; enter it to tell the model about long or short legs.")]
+        float m_HipHeight;
 
         // Each device's offset is stored as measured, the joint's placement on its device (DeviceOffset.Inverse).
         [SerializeField] Vector3 m_HeadPosition;
@@ -52,6 +57,19 @@ namespace TemporalIK.Unity
         /// <summary>Wrist-to-wrist distance in the T-pose, metres.</summary>
         public float ArmSpan => m_ArmSpan;
 
+        /// <summary>Height of the hips joint above the floor standing, metres, or 0 where not known.</summary>
+        public float HipHeight
+        {
+            get => m_HipHeight;
+            set
+            {
+                if (!(value >= 0 && value < m_BodySize))
+                    throw new ArgumentOutOfRangeException(nameof(value), value,
+                        "hip height must be 0 (unknown) or a positive height below the head's, metres");
+                m_HipHeight = value;
+            }
+        }
+
         /// <summary>The devices and plug-in the offsets were measured with.</summary>
         public string Devices => m_Devices;
 
@@ -71,7 +89,8 @@ namespace TemporalIK.Unity
             Offset(m_LeftHandPosition, m_LeftHandRotation),
             Offset(m_RightHandPosition, m_RightHandRotation),
             m_BodySize,
-            Mathf.Max(0f, m_ArmSpan));
+            Mathf.Max(0f, m_ArmSpan),
+            Mathf.Max(0f, m_HipHeight));
 
         /// <summary>Stores a calibration, with a note on the devices it was measured with.</summary>
         public void Store(BodyCalibration calibration, string devices)
@@ -79,6 +98,7 @@ namespace TemporalIK.Unity
             if (calibration == null) throw new ArgumentNullException(nameof(calibration));
             m_BodySize = calibration.BodySize;
             m_ArmSpan = calibration.ArmSpan;
+            if (calibration.HipHeight > 0) m_HipHeight = calibration.HipHeight;
             Save(calibration.Head, out m_HeadPosition, out m_HeadRotation);
             Save(calibration.LeftHand, out m_LeftHandPosition, out m_LeftHandRotation);
             Save(calibration.RightHand, out m_RightHandPosition, out m_RightHandRotation);
