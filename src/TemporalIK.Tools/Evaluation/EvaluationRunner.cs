@@ -84,6 +84,7 @@ namespace TemporalIK.Tools.Evaluation
                     $"joint); expected {BodySize.MinMetres} to {BodySize.MaxMetres} m");
             var labels = new float[truth.FrameCount * FootContactLabels.JointCount];
             FootContactLabels.Label(truth, bodySize, FootContactLabelSettings.Default, labels);
+            float armSpan = BodyProportions.FromRestPose(truth.Skeleton).ArmSpan;
             var recording = m_Synthesizer.Synthesize(truth);
             var truthPose = new CanonicalPose(truth.Skeleton);
             var reposed = new CanonicalPose(truth.Skeleton);
@@ -94,6 +95,7 @@ namespace TemporalIK.Tools.Evaluation
             {
                 var estimator = estimators[e];
                 estimator.BodySize = bodySize;
+                if (estimator is IProportionsAware body) body.SetArmSpan(armSpan);
                 if (estimator is IScoringSkeletonAware aware)
                     aware.SetScoringSkeleton(Skeleton == EvaluationSkeleton.Performer ? truth.Skeleton : null);
                 estimator.Reset();

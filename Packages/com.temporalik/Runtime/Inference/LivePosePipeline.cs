@@ -58,6 +58,8 @@ namespace TemporalIK.Inference
 
         BodyCalibration m_Calibration;
         float m_BodySize;
+        BodyProportions m_Proportions;
+        FootContacts m_Contacts;
         Skeleton m_Skeleton;
         Vector3 m_RestHeadFromHips;
 
@@ -68,7 +70,6 @@ namespace TemporalIK.Inference
         TrackerPose m_HeadJoint;     // the head joint pose fed in the last tick (where the warm-up rest pose stands)
         TrackerFrame m_Joints;       // the joint poses fed in the last tick (what post-processing pins to)
         bool m_PostProcessing, m_Processed;
-        FootContacts m_Contacts;     // the model's foot contacts of the last tick, for the grounding
         double m_LastInputTime;
         bool m_Smoothing;
         int m_HoldTicks, m_FadeTicks;
@@ -188,9 +189,29 @@ namespace TemporalIK.Inference
             {
                 ThrowIfDisposed();
                 m_Calibration = value;
-                SetBodySize(value?.BodySize ?? Metadata.ReferenceBodySize);
+                SetBody(value);
             }
         }
+
+        /// <summary>
+        /// The avatar's proportions (arm span and hip height in head heights): the calibration's where measured, else
+        /// the model's reference. A model that takes them is fed them, and poses go on a skeleton of them.
+        /// </summary>
+        public BodyProportions Proportions
+        {
+            get => m_Proportions;
+            set
+            {
+                ThrowIfDisposed();
+                SetBodySize(m_BodySize, value);
+            }
+        }
+
+        /// <summary>
+        /// The network's foot contact probabilities of the last tick (<see cref="FootContacts.Known"/> false for a
+        /// model without contact outputs).
+        /// </summary>
+        public FootContacts Contacts => m_Contacts;
 
         /// <summary>
         /// The avatar's standing head height in metres (features are normalised by it; the skeleton is scaled to it).
@@ -201,7 +222,7 @@ namespace TemporalIK.Inference
             set
             {
                 ThrowIfDisposed();
-                SetBodySize(value);
+                SetBodySize(value, m_Proportions);
             }
         }
 
@@ -292,13 +313,6 @@ namespace TemporalIK.Inference
 
         /// <summary>The post-processing stages (settings, foot contact state), run once per tick.</summary>
         public PoseProcessor PostProcessor => m_Processor;
-
-        /// <summary>
-        /// The model's foot contact probabilities of the last tick, which the grounding locks feet by
-        /// (<see cref="FootContacts.Known"/> false for a model without contact outputs: the grounding judges contact
-        /// from the feet's height and speed).
-        /// </summary>
-        public FootContacts Contacts => m_Contacts;
 
         /// <summary>The One Euro smoothing filter (cut-off, beta), run once per tick.</summary>
         public OneEuroPoseFilter Filter => m_Filter;
@@ -546,7 +560,7 @@ namespace TemporalIK.Inference
             m_Reader.Forget();
             m_Capture = null;
             m_Calibration = calibration;
-            SetBodySize(calibration?.BodySize ?? Metadata.ReferenceBodySize);
+            SetBody(calibration);
             ResetMotion();
         }
 
@@ -637,8 +651,8 @@ namespace TemporalIK.Inference
             if (ok)
             {
                 m_Features.DecodeOutput(output, m_Decoded);
+                m_Features.DecodeContacts(output, out m_Contacts);
                 ok = AllFinite(m_Decoded);
-                // TODO(issue 26): m_Contacts = the output's contacts, read as PosePredictor reads its FootContacts.
             }
             if (ok) PosePredictor.CopyPose(m_Decoded, m_Prediction);
             else ModelFaults++;
@@ -717,7 +731,9 @@ namespace TemporalIK.Inference
         {
             m_Skeleton = m_ReferenceSkeleton;
             m_BodySize = Metadata.ReferenceBodySize;
+            m_Proportions = Metadata.ReferenceProportions;
             m_Features.BodySize = m_BodySize;
+            m_Features.Proportions = m_Proportions;
             m_RestHeadFromHips = RestHeadFromHips(m_Skeleton);
         }
 
@@ -747,18 +763,28 @@ namespace TemporalIK.Inference
             pose.ComputeGlobals();
         }
 
-        void SetBodySize(float value)
+        void SetBody(BodyCalibration calibration)
+        {
+            var reference = Metadata.ReferenceProportions;
+            SetBodySize(calibration?.BodySize ?? Metadata.ReferenceBodySize,
+                calibration?.ProportionsOr(reference) ?? reference);
+        }
+
+        void SetBodySize(float value, BodyProportions proportions)
         {
             if (!Core.Features.BodySize.IsPlausible(value))
                 throw new ArgumentOutOfRangeException(nameof(value), value,
                     "body size (standing head height) must be between 0.5 and 3 metres");
-            if (value == m_BodySize && m_Features.BodySize == value) return;
+            if (value == m_BodySize && m_Features.BodySize == value && proportions == m_Proportions) return;
             m_BodySize = value;
+            m_Proportions = proportions;
             m_Features.BodySize = value;
+            m_Features.Proportions = proportions;
             m_Guard.BodySize = value;
-            m_Skeleton = m_Crowd != null ? m_Crowd.SkeletonFor(value)
-                : value == Metadata.ReferenceBodySize ? m_ReferenceSkeleton
-                : ReferenceSkeleton.Scale(Metadata.ReferenceSkeleton, value);
+            bool reference = !Metadata.TakesProportions || proportions == Metadata.ReferenceProportions;
+            m_Skeleton = m_Crowd != null ? m_Crowd.SkeletonFor(value, proportions)
+                : value == Metadata.ReferenceBodySize && reference ? m_ReferenceSkeleton
+                : Metadata.SkeletonFor(value, proportions);
             m_RestHeadFromHips = RestHeadFromHips(m_Skeleton);
             m_Decoded.Skeleton = m_Skeleton;
             m_Prediction.Skeleton = m_Skeleton;
