@@ -98,8 +98,8 @@ namespace TemporalIK.Cli.Commands
             };
             var armSpan = new Option<string>("--arm-span")
             {
-                Description = "Reshape each yaw copy's body to an arm span (wrist to wrist in a T-pose, head heights) " +
-                    "uniform in MIN:MAX (e.g. 0.80:1.00; default: each take's own)",
+                Description = "Reshape each yaw copy's body to an arm span (wrist to wrist in a T-pose, head " +
+                    "heights) uniform in MIN:MAX (e.g. 0.80:1.00; default: each take's own)",
             };
             var hipHeight = new Option<string>("--hip-height")
             {

@@ -87,7 +87,8 @@ namespace TemporalIK.Tools.Datasets
 
         static void CheckRange((float Min, float Max)? range, float min, float max, string option)
         {
-            if (range.HasValue && !(range.Value.Min >= min && range.Value.Max <= max && range.Value.Min <= range.Value.Max))
+            if (range.HasValue
+                && !(range.Value.Min >= min && range.Value.Max <= max && range.Value.Min <= range.Value.Max))
                 throw new ArgumentException(
                     $"{option} {range.Value.Min}:{range.Value.Max} is not a range within {min}:{max} head heights");
         }

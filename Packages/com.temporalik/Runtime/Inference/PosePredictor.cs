@@ -113,8 +113,9 @@ namespace TemporalIK.Inference
 
         /// <summary>
         /// The wearer's proportions (arm span and hip height in head heights; from <see cref="Calibration"/>, the
-        /// model's reference where not measured). A model that takes them (<see cref="ModelDescription.TakesProportions"/>)
-        /// is fed them every tick and poses go on a skeleton of these proportions. Setting it allocates (the skeleton).
+        /// model's reference where not measured). A model that takes them
+        /// (<see cref="ModelDescription.TakesProportions"/>) is fed them every tick and poses go on a skeleton of these
+        /// proportions. Setting it allocates (the skeleton).
         /// </summary>
         public BodyProportions Proportions
         {

@@ -26,9 +26,9 @@ namespace TemporalIK.Core.Calibration
             if (armSpan > 0 && !(armSpan / bodySize >= BodyProportions.MinArmSpan
                 && armSpan / bodySize <= BodyProportions.MaxArmSpan))
                 throw new ArgumentOutOfRangeException(nameof(armSpan), armSpan,
-                    $"an arm span of {armSpan:0.00} m is {armSpan / bodySize:0.00} head heights of {bodySize:0.00} m; " +
-                    $"expected {BodyProportions.MinArmSpan} to {BodyProportions.MaxArmSpan} (arms straight out in " +
-                    "the T-pose?)");
+                    $"an arm span of {armSpan:0.00} m is {armSpan / bodySize:0.00} head heights of {bodySize:0.00} " +
+                    $"m; expected {BodyProportions.MinArmSpan} to {BodyProportions.MaxArmSpan} (arms straight out " +
+                    "in the T-pose?)");
             if (!(hipHeight == 0 || (hipHeight / bodySize >= BodyProportions.MinHipHeight
                 && hipHeight / bodySize <= BodyProportions.MaxHipHeight)))
                 throw new ArgumentOutOfRangeException(nameof(hipHeight), hipHeight,
@@ -72,7 +72,8 @@ namespace TemporalIK.Core.Calibration
         /// body size, each taken from <paramref name="typical"/> (a model's reference body) where not measured.
         /// </summary>
         public BodyProportions ProportionsOr(BodyProportions typical) => new BodyProportions(
-            ArmSpan > 0 ? ArmSpan / BodySize : typical.ArmSpan, HipHeight > 0 ? HipHeight / BodySize : typical.HipHeight);
+            ArmSpan > 0 ? ArmSpan / BodySize : typical.ArmSpan,
+            HipHeight > 0 ? HipHeight / BodySize : typical.HipHeight);
 
         /// <summary>Arm span over head height; a model skeleton's own ratio tells how far this user differs.</summary>
         public float ArmSpanRatio => ArmSpan / BodySize;

@@ -60,7 +60,8 @@ namespace TemporalIK.Core.Features
             float height = positions[CanonicalSkeleton.Head].Y - lowest;
             if (!(height > 0.01f))
                 throw new ArgumentException("the skeleton's rest pose has no upright head, so it has no proportions");
-            float span = Vector3.Distance(positions[CanonicalSkeleton.LeftHand], positions[CanonicalSkeleton.RightHand]);
+            float span = Vector3.Distance(positions[CanonicalSkeleton.LeftHand],
+                positions[CanonicalSkeleton.RightHand]);
             return new BodyProportions(span / height, (positions[CanonicalSkeleton.Hips].Y - lowest) / height);
         }
 

@@ -75,7 +75,8 @@ namespace TemporalIK.Core.Features
             new FeatureField("body.hipHeight", 36, 1, "proportion", "body"),
         };
 
-        static readonly FeatureField[] s_FirstVersionInputs = s_Inputs.AsSpan(0, s_Inputs.Length - 2).ToArray(); // without body.*
+        // Version 1 ends before the body.* fields.
+        static readonly FeatureField[] s_FirstVersionInputs = s_Inputs.AsSpan(0, s_Inputs.Length - 2).ToArray();
         static readonly FeatureField[] s_Outputs = BuildOutputs(true);
         static readonly FeatureField[] s_FirstVersionOutputs = BuildOutputs(false);
 
@@ -96,7 +97,9 @@ namespace TemporalIK.Core.Features
         {
         }
 
-        /// <summary>The layout of <paramref name="version"/>, <see cref="FirstVersion"/> to <see cref="Version"/>.</summary>
+        /// <summary>
+        /// The layout of <paramref name="version"/>, <see cref="FirstVersion"/> to <see cref="Version"/>.
+        /// </summary>
         public HeadAlignedFeatureSet(int version)
         {
             if (version < FirstVersion || version > Version)
