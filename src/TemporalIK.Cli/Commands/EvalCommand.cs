@@ -27,7 +27,8 @@ namespace TemporalIK.Cli.Commands
             };
             var compare = new Option<string[]>("--compare")
             {
-                Description = "Other models in the same run, as NAME=PATH (e.g. paper=runs/paper/model.onnx).",
+                Description = "Other models in the same run, each with the same --post rows, as NAME=PATH " +
+                    "(e.g. paper=runs/paper/model.onnx).",
                 AllowMultipleArgumentsPerToken = true,
             };
             var meanPose = new Option<DirectoryInfo>("--mean-pose")
@@ -75,17 +76,21 @@ namespace TemporalIK.Cli.Commands
                     var configurations = PostProcessingConfigurations.Parse(parse.GetValue(post),
                         PostProcessingConfigurations.Override(PoseProcessorSettings.Default, parse.GetValue(postSet)));
                     var main = new ModelEstimator("model", parse.GetValue(model).FullName);
-                    estimators.Add(main);
-                    foreach (var (name, settings) in configurations)
-                        if (settings.HasValue)
-                            estimators.Add(
-                                new PostProcessedEstimator("model+" + name, main, settings.Value, () =>
-                                    main.Predictor.Calibration));
+                    // Every model gets the same post-processing rows, each after its source (which it reads).
+                    void AddWithPost(ModelEstimator estimator)
+                    {
+                        estimators.Add(estimator);
+                        foreach (var (name, settings) in configurations)
+                            if (settings.HasValue)
+                                estimators.Add(new PostProcessedEstimator(estimator.Name + "+" + name, estimator,
+                                    settings.Value, () => estimator.Predictor.Calibration));
+                    }
+                    AddWithPost(main);
                     foreach (var spec in parse.GetValue(compare) ?? Array.Empty<string>())
                     {
                         int eq = spec.IndexOf('=');
                         if (eq <= 0) throw new ArgumentException($"--compare expects NAME=PATH, got '{spec}'");
-                        estimators.Add(new ModelEstimator(spec.Substring(0, eq), spec.Substring(eq + 1)));
+                        AddWithPost(new ModelEstimator(spec.Substring(0, eq), spec.Substring(eq + 1)));
                     }
                     var metadata = main.Predictor.Metadata;
                     if (!parse.GetValue(noBaselines))
