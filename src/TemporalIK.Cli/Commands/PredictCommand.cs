@@ -8,6 +8,7 @@ using Spectre.Console;
 using TemporalIK.Core.Bvh;
 using TemporalIK.Core.Calibration;
 using TemporalIK.Core.Kinematics;
+using TemporalIK.Core.PostProcessing;
 using TemporalIK.Core.Tracking;
 using TemporalIK.Inference;
 using TemporalIK.Inference.Batching;
@@ -61,13 +62,19 @@ namespace TemporalIK.Cli.Commands
             };
             var live = new LiveOptions();
             foreach (var option in live.All) command.Options.Add(option);
+            var post = new PostOptions();
+            foreach (var option in post.All) command.Options.Add(option);
             command.SetAction(parse =>
             {
                 var modelPath = parse.GetValue(model)?.FullName ?? PackageAssets.DefaultModel;
                 var files = parse.GetValue(input);
                 float? bodySize = parse.GetValue(height);
+                var (postName, postOverrides, postSettings) = post.Read(parse);
                 if (parse.GetValue(live.Live) != null)
                 {
+                    if (postSettings != null)
+                        throw new ArgumentException(
+                            "--post post-processes recordings; --live predicts the raw network");
                     if (files.Length > 0)
                         throw new ArgumentException(
                             "--live predicts from a device, not from recordings: give one or the other");
@@ -80,6 +87,9 @@ namespace TemporalIK.Cli.Commands
                 var outPath = parse.GetValue(output)?.FullName
                     ?? throw new ArgumentException(
                         "option '--out' (-o) is required: the BVH file (or folder) to write");
+                if (postSettings is PoseProcessorSettings settings)
+                    return PredictPostProcessed(modelPath, files.Select(f => f.FullName).ToArray(), outPath, bodySize,
+                        parse.GetValue(json), postName, postOverrides, settings);
                 return files.Length == 1
                     ? PredictOne(modelPath, files[0].FullName, outPath, bodySize, parse.GetValue(json),
                         parse.GetValue(sequential))
@@ -115,25 +125,8 @@ namespace TemporalIK.Cli.Commands
 
         static int PredictMany(string modelPath, string[] recordingPaths, string outFolder, float? bodySize, bool json)
         {
-            if (string.Equals(Path.GetExtension(outFolder), ".bvh", StringComparison.OrdinalIgnoreCase))
-            {
-                Console.Error.WriteLine(
-                    $"{recordingPaths.Length} recordings write {recordingPaths.Length} BVH files: give a folder with " +
-                    $"-o, not {outFolder}");
-                return 2;
-            }
-            var outputs = recordingPaths.Select(p =>
-                Path.Combine(outFolder, Path.GetFileNameWithoutExtension(p) + ".bvh")).ToArray();
-            var clash = outputs.GroupBy(o => o, StringComparer.OrdinalIgnoreCase).FirstOrDefault(g => g.Count() > 1);
-            if (clash != null)
-            {
-                var names = recordingPaths.Where((p, i) =>
-                    string.Equals(outputs[i], clash.Key, StringComparison.OrdinalIgnoreCase));
-                Console.Error.WriteLine(
-                    $"these recordings would all write {clash.Key}; give them different file names: " +
-                    $"{string.Join(", ", names)}");
-                return 2;
-            }
+            var outputs = OutputsIn(recordingPaths, outFolder);
+            if (outputs == null) return 2;
             var recordings = recordingPaths.Select(TrackerRecording.Read).ToArray();
             var calibration = bodySize is float h ? BodyCalibration.Uncalibrated(h) : null;
             using var batch = BatchPosePredictor.Load(modelPath, Math.Min(recordings.Length, MaxBatch),
@@ -167,6 +160,34 @@ namespace TemporalIK.Cli.Commands
                 AnsiConsole.MarkupLineInterpolated(
                     $"{motions.Length} recordings predicted together, up to {batch.Capacity} per model call");
             return 0;
+        }
+
+        /// <summary>
+        /// The BVH file each of several recordings writes into <paramref name="outFolder"/>; null, the reason on
+        /// stderr, when the folder is a .bvh file or two recordings would write one file.
+        /// </summary>
+        static string[] OutputsIn(string[] recordingPaths, string outFolder)
+        {
+            if (string.Equals(Path.GetExtension(outFolder), ".bvh", StringComparison.OrdinalIgnoreCase))
+            {
+                Console.Error.WriteLine(
+                    $"{recordingPaths.Length} recordings write {recordingPaths.Length} BVH files: give a folder with " +
+                    $"-o, not {outFolder}");
+                return null;
+            }
+            var outputs = recordingPaths.Select(p =>
+                Path.Combine(outFolder, Path.GetFileNameWithoutExtension(p) + ".bvh")).ToArray();
+            var clash = outputs.GroupBy(o => o, StringComparer.OrdinalIgnoreCase).FirstOrDefault(g => g.Count() > 1);
+            if (clash != null)
+            {
+                var names = recordingPaths.Where((p, i) =>
+                    string.Equals(outputs[i], clash.Key, StringComparison.OrdinalIgnoreCase));
+                Console.Error.WriteLine(
+                    $"these recordings would all write {clash.Key}; give them different file names: " +
+                    $"{string.Join(", ", names)}");
+                return null;
+            }
+            return outputs;
         }
 
         /// <summary>Writes a canonical motion as a right-handed, centimetre BVH (how most tools expect it).</summary>
