@@ -23,6 +23,9 @@ namespace TemporalIK.Core.PostProcessing
         /// <summary>The ankle of the previous pose as it came into the stage, for its speed.</summary>
         public Vector3 PreviousAnkle;
 
+        /// <summary>Seconds the current contact has held (model contacts), for the lock's running average.</summary>
+        public float HeldSeconds;
+
         /// <summary>Whether <see cref="PreviousAnkle"/> holds a pose.</summary>
         public bool HasPrevious;
 

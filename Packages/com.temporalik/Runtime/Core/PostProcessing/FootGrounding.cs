@@ -173,9 +173,13 @@ namespace TemporalIK.Core.PostProcessing
                 float drop = DropToReach(pose, upLeg, m_Goals[side]);
                 if (state.InContact && !(drop <= s.MaxHipDrop))
                 {
-                    // Out of reach even with the body lowered: release (eased out from the next pose on).
-                    state.InContact = false;
-                    state.OutOfReach = true;
+                    if (s.SlideOutOfReach) drop = SlideIntoReach(pose, side, upLeg, s.MaxHipDrop);
+                    else
+                    {
+                        // Out of reach even with the body lowered: release (eased out from the next pose on).
+                        state.InContact = false;
+                        state.OutOfReach = true;
+                    }
                 }
                 if (state.InContact) needed = Math.Max(needed, drop);
             }
@@ -213,6 +217,7 @@ namespace TemporalIK.Core.PostProcessing
                 var shown = Vector3.Lerp(ankle, LockedAnkle(state, held, toeOffset), state.Weight);
                 state.LockRotation = QuaternionMath.Slerp(footRotation, held, state.Weight);
                 state.Lock = shown;
+                state.HeldSeconds = 0;
                 state.OnToe = false;
                 state.OutOfReach = false;
                 state.InContact = true;
@@ -234,6 +239,20 @@ namespace TemporalIK.Core.PostProcessing
             state.Weight = state.Ramp * state.Ramp * (3 - 2 * state.Ramp);
             if (state.InContact && dt > 0)
             {
+                state.HeldSeconds += dt;
+                if (s.LockFollowSeconds > 0)
+                {
+                    // The lock is the running mean of where the network shows the foot since touch-down (its best
+                    // estimate of where the foot stands, as the network's own error averages out), then, after
+                    // LockFollowSeconds, a slow follow with that time constant: a planted foot barely moves, and
+                    // never drifts away from the network's.
+                    float follow = dt / (Math.Min(state.HeldSeconds, s.LockFollowSeconds) + dt);
+                    var toePosition = positions[toeJoint];
+                    state.Lock.X += follow * (ankle.X - state.Lock.X);
+                    state.Lock.Z += follow * (ankle.Z - state.Lock.Z);
+                    state.ToeLock.X += follow * (toePosition.X - state.ToeLock.X);
+                    state.ToeLock.Z += follow * (toePosition.Z - state.ToeLock.Z);
+                }
                 // Settle the held joint onto the floor, as the height-based locks do.
                 float alpha = LowPass.Alpha(1 / Math.Max(1e-3f, s.ReleaseSeconds), dt);
                 if (state.OnToe)
@@ -277,6 +296,29 @@ namespace TemporalIK.Core.PostProcessing
 
         // How far the hips must come down for the leg to reach the goal (0 if it does; infinity if lowering cannot
         // help).
+        // Moves a held lock towards the network's foot only as far as the leg (with the body lowered by at most
+        // maxDrop) needs to reach it, so the foot stays planted and slides no more than the hips force it to. The
+        // network's own ankle is always in reach; bisection finds the nearest reachable point on the way there.
+        float SlideIntoReach(CanonicalPose pose, int side, int upLeg, float maxDrop)
+        {
+            var from = m_Goals[side];
+            var to = pose.GlobalPositions[upLeg + 2];
+            float low = 0, high = 1;
+            for (int i = 0; i < 10; i++)
+            {
+                float mid = 0.5f * (low + high);
+                if (DropToReach(pose, upLeg, Vector3.Lerp(from, to, mid)) <= maxDrop) high = mid;
+                else low = mid;
+            }
+            var goal = Vector3.Lerp(from, to, high);
+            ref var state = ref m_Feet[side];
+            var shift = (goal - from) / Math.Max(state.Weight, 1e-3f);
+            state.Lock += shift;
+            state.ToeLock += shift;
+            m_Goals[side] = goal;
+            return DropToReach(pose, upLeg, goal);
+        }
+
         static float DropToReach(CanonicalPose pose, int upLeg, Vector3 goal)
         {
             var p = pose.GlobalPositions;

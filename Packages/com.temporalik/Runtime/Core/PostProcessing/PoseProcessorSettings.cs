@@ -135,6 +135,20 @@ namespace TemporalIK.Core.PostProcessing
         public float MaxHipDrop;
 
         /// <summary>
+        /// With a model's contacts: the time constant (seconds) with which a held lock follows the network's foot over
+        /// the floor, so the lock settles on the network's estimate of where the foot stands rather than on where it
+        /// touched down (0: the lock stays where contact began).
+        /// </summary>
+        public float LockFollowSeconds;
+
+        /// <summary>
+        /// With a model's contacts: a held foot that the leg cannot reach (even with the body lowered by
+        /// <see cref="MaxHipDrop"/>) slides towards the network's foot only as far as the leg needs, and stays
+        /// planted; false: the lock breaks and releases.
+        /// </summary>
+        public bool SlideOutOfReach;
+
+        /// <summary>
         /// The defaults: every stage on, whole body, parameters measured on the validation mocap (post-processing.md).
         /// </summary>
         public static PoseProcessorSettings Default => new PoseProcessorSettings
@@ -166,7 +180,9 @@ namespace TemporalIK.Core.PostProcessing
             FootLocking = true,
             ContactProbability = 0.6f,
             ReleaseProbability = 0.4f,
-            MaxHipDrop = 0.05f,
+            MaxHipDrop = 0f,
+            LockFollowSeconds = 3f,
+            SlideOutOfReach = true,
         };
 
         /// <summary>The defaults with every stage off (the chain passes poses through).</summary>
@@ -217,6 +233,7 @@ namespace TemporalIK.Core.PostProcessing
                 throw new ArgumentOutOfRangeException(nameof(ReleaseProbability), ReleaseProbability,
                     $"must be between 0 and ContactProbability ({ContactProbability})");
             NotNegative(MaxHipDrop, nameof(MaxHipDrop));
+            NotNegative(LockFollowSeconds, nameof(LockFollowSeconds));
             if (BodyMode != BodyMode.FullBody && BodyMode != BodyMode.UpperBody)
                 throw new ArgumentOutOfRangeException(nameof(BodyMode), BodyMode, "must be FullBody or UpperBody");
         }

@@ -18,14 +18,85 @@ namespace TemporalIK.Tests.PostProcessing
         const int N = CanonicalSkeleton.JointCount;
         static readonly Skeleton s_Skeleton = CanonicalTestMotion.Skeleton();
 
-        // Grounding only, the floor under the rest pose's toes.
+        // Grounding only, the floor under the rest pose's toes; rigid locks that break out of reach after lowering
+        // the body up to 5 cm (the defaults' follow and slide have tests of their own below).
         static PoseProcessorSettings Grounding()
         {
             var s = PoseProcessorSettings.None;
             s.Grounding = true;
             s.FloorHeight = new CanonicalPose(s_Skeleton).GlobalPositions[CanonicalSkeleton.LeftToeBase].Y;
+            s.LockFollowSeconds = 0;
+            s.SlideOutOfReach = false;
+            s.MaxHipDrop = 0.05f;
             return s;
         }
+
+        [Test]
+        public void AHeldLockSettlesOnTheMeanOfWhereTheNetworkShowsTheFoot_MovingFarLessThanIt()
+        {
+            var settings = Grounding();
+            settings.LockFollowSeconds = 3;
+            var processor = new PoseProcessor(settings);
+            var random = new Random(5);
+            var mean = Ankle(Crouched(Vector3.Zero));
+            float networkPath = 0, lockPath = 0;
+            Vector3 previousNetwork = default, previous = default, first = default;
+            for (int f = 0; f < 100; f++)
+            {
+                // The network shows the planted foot 2 cm either way of where it stands, at random each tick.
+                var noise = new Vector3((float)(random.NextDouble() * 0.04 - 0.02), 0,
+                    (float)(random.NextDouble() * 0.04 - 0.02));
+                var pose = Crouched(noise);
+                var network = Ankle(pose);
+                processor.Process(pose, Devices(pose, f * Dt), f == 0 ? 0 : Dt, Contacts(0.9f, 0.9f));
+                var ankle = Ankle(pose);
+                if (f == 0) first = network;
+                if (f > 0)
+                {
+                    networkPath += Vector3.Distance(network, previousNetwork);
+                    lockPath += Vector3.Distance(ankle, previous);
+                }
+                previousNetwork = network;
+                previous = ankle;
+            }
+            var settled = previous;
+            Assert.That(processor.LeftFoot.InContact, Is.True);
+            Assert.That(Horizontal(settled - mean), Is.LessThan(Horizontal(first - mean)).And.LessThan(0.006f),
+                "the lock ends nearer the foot's true place than the touch-down tick put it");
+            Assert.That(lockPath, Is.LessThan(networkPath / 10), "the planted foot moves a tenth as much as shown");
+        }
+
+        [Test]
+        public void AHeldFootOutOfReachSlidesOnlyAsFarAsTheLegNeeds_AndStaysPlanted()
+        {
+            var settings = Grounding();
+            settings.SlideOutOfReach = true;
+            settings.MaxHipDrop = 0;
+            var processor = new PoseProcessor(settings);
+            var lockAt = Ankle(Crouched(Vector3.Zero));
+            for (int f = 0; f < 40; f++)
+            {
+                // The network's body rises and walks away from the left foot: after frame 10 the leg, straight,
+                // no longer reaches where the foot was planted.
+                var pose = Standing(new Vector3(0, 0, 0.006f * Math.Max(0, f - 10)));
+                if (f < 10) pose = Crouched(Vector3.Zero);
+                var network = Ankle(pose);
+                processor.Process(pose, Devices(pose, f * Dt), f == 0 ? 0 : Dt, Contacts(0.9f, 0.1f));
+                var ankle = Ankle(pose);
+                Assert.That(processor.LeftFoot.InContact, Is.True, $"frame {f}: still planted");
+                float leg = Vector3.Distance(pose.GlobalPositions[CanonicalSkeleton.LeftUpLeg],
+                    pose.GlobalPositions[CanonicalSkeleton.LeftLeg]) + Vector3.Distance(
+                    pose.GlobalPositions[CanonicalSkeleton.LeftLeg], ankle);
+                Assert.That(Vector3.Distance(pose.GlobalPositions[CanonicalSkeleton.LeftUpLeg], ankle),
+                    Is.LessThanOrEqualTo(leg + 1e-4f), $"frame {f}: the leg reaches the foot");
+                // Never further from where it was planted than the network's foot is.
+                Assert.That(Horizontal(ankle - lockAt), Is.LessThanOrEqualTo(Horizontal(network - lockAt) + 1e-3f),
+                    $"frame {f}");
+            }
+            Assert.That(processor.HipDrop, Is.EqualTo(0));
+        }
+
+        static float Horizontal(Vector3 v) => MathF.Sqrt(v.X * v.X + v.Z * v.Z);
 
         static FootContacts Contacts(float left, float right, float leftToe = float.NaN) => new FootContacts
         {
