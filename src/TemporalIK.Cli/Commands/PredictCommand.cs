@@ -18,7 +18,8 @@ namespace TemporalIK.Cli.Commands
     /// <summary>
     /// <c>temporalik predict REC.csv -o OUT.bvh</c>: a full-body motion from a tracker recording;
     /// <c>temporalik predict A.csv B.csv ... -o DIR</c>: one BVH per recording, predicted together through one batched
-    /// model call per tick; <c>temporalik predict --live hid ...</c>: live from a HID tracker (PredictCommand.Live.cs).
+    /// model call per tick; <c>temporalik predict --live hid ...</c>: live from a HID tracker (PredictCommand.Live.cs);
+    /// <c>--post CONFIG</c>: stepped and post-processed as the Unity driver shows it (PredictCommand.Post.cs).
     /// </summary>
     public static partial class PredictCommand
     {
