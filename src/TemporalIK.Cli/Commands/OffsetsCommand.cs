@@ -6,7 +6,6 @@ using System.Numerics;
 using Spectre.Console;
 using TemporalIK.Core.Calibration;
 using TemporalIK.Core.Features;
-using TemporalIK.Core.Kinematics;
 using TemporalIK.Core.Serialization;
 using TemporalIK.Core.Tracking;
 using TemporalIK.Tools.Alignment;
@@ -115,24 +114,24 @@ namespace TemporalIK.Cli.Commands
                     console.MarkupLine(Markup.Escape(
                         $"wrote {outPath}" + (profilePath != null ? $" and {profilePath} (body size " +
                                                                     $"{calibration.BodySize:0.000} m, arm span " +
-                                                                    $"{calibration.ArmSpan:0.000} m)" : "")));
+                                                                    $"{calibration.ArmSpan:0.000} m, hip height " +
+                                                                    $"{calibration.HipHeight:0.000} m)" : "")));
                 }
                 return 0;
             });
             return command;
         }
 
-        /// <summary>The take performer's body size and arm span (rest pose) with <paramref name="offsets"/>.</summary>
+        /// <summary>
+        /// The take performer's body size, arm span and hip height (rest pose) with <paramref name="offsets"/>.
+        /// </summary>
         public static BodyCalibration BodyOf(MocapTake take, DeviceOffsets offsets)
         {
             var skeleton = take.Motion.Skeleton;
-            var positions = new Vector3[skeleton.JointCount];
-            var rotations = new Quaternion[skeleton.JointCount];
-            ForwardKinematics.ComputeRest(skeleton, positions, rotations);
-            float span = Vector3.Distance(positions[CanonicalSkeleton.LeftHand],
-                positions[CanonicalSkeleton.RightHand]);
-            return new BodyCalibration(offsets.Head, offsets.LeftHand, offsets.RightHand,
-                BodySize.FromRestPose(skeleton), Math.Min(span, 3.99f));
+            float size = BodySize.FromRestPose(skeleton);
+            var proportions = BodyProportions.FromRestPose(skeleton);
+            return new BodyCalibration(offsets.Head, offsets.LeftHand, offsets.RightHand, size,
+                proportions.ArmSpan * size, proportions.HipHeight * size);
         }
 
         static double Degrees(Quaternion q)
@@ -234,6 +233,7 @@ namespace TemporalIK.Cli.Commands
                     })))
                 .Set("bodySize", body.BodySize)
                 .Set("armSpan", body.ArmSpan)
+                .Set("hipHeight", body.HipHeight)
                 .Set("output", output);
             if (profile != null) json.Set("profile", profile);
             if (alignment != null) json.Set("alignment", alignment.ToJson());

@@ -8,7 +8,8 @@ namespace TemporalIK.Tools.Alignment
 {
     /// <summary>
     /// Writes a calibration as the Unity asset the Temporal IK Driver loads (a <c>CalibrationProfile</c>
-    /// ScriptableObject, text serialisation): body size, arm span and each device's offset, stored as the profile
+    /// ScriptableObject, text serialisation): body size, arm span, hip height and each device's offset, stored as the
+    /// profile
     /// stores them (the joint's placement on its device, <c>DeviceOffset.Inverse</c>). Drop it into a project's Assets
     /// folder and assign it to the driver.
     /// </summary>
@@ -31,6 +32,7 @@ namespace TemporalIK.Tools.Alignment
             sb.Append("  m_EditorClassIdentifier: \n");
             sb.Append("  m_BodySize: ").Append(Number(calibration.BodySize)).Append('\n');
             sb.Append("  m_ArmSpan: ").Append(Number(calibration.ArmSpan)).Append('\n');
+            sb.Append("  m_HipHeight: ").Append(Number(calibration.HipHeight)).Append('\n');
             Offset(sb, "Head", calibration.Head.Inverse);
             Offset(sb, "LeftHand", calibration.LeftHand.Inverse);
             Offset(sb, "RightHand", calibration.RightHand.Inverse);

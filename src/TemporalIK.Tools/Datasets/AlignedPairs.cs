@@ -43,6 +43,10 @@ namespace TemporalIK.Tools.Datasets
                 int ni = set.InputSize, no = set.OutputSize;
                 set.Reset();
                 set.BodySize = Calibration?.BodySize ?? BodySize.FromRestPose(motion.Skeleton);
+                // As at run time, what the calibration measured; the rest from the take (the runtime would take the
+                // model's typical body, which the data set does not know yet).
+                var rest = BodyProportions.FromRestPose(motion.Skeleton);
+                set.Proportions = Calibration?.ProportionsOr(rest) ?? rest;
                 var guard = new TrackerInputGuard(set.BodySize);
                 var cursor = new RecordingCursor(guard, Calibration, Recording.Frames,
                     PosePredictor.DefaultMaxInterpolationGap);
@@ -93,11 +97,22 @@ namespace TemporalIK.Tools.Datasets
                 return null;
             }
             var recorded = recording.Header?.Calibration;
+            BodyCalibration calibration = null;
+            try
+            {
+                if (recorded != null)
+                    calibration = new BodyCalibration(recorded.Offsets.Head, recorded.Offsets.LeftHand,
+                        recorded.Offsets.RightHand, recorded.BodySize, recorded.ArmSpan, recorded.HipHeight);
+            }
+            catch (ArgumentOutOfRangeException e)
+            {
+                error = $"{file.Recording}: the header's calibration cannot be used: {e.Message.Split('\n')[0]}";
+                return null;
+            }
             return new Loaded
             {
                 Recording = recording,
-                Calibration = recorded == null ? null : new BodyCalibration(recorded.Offsets.Head,
-                    recorded.Offsets.LeftHand, recorded.Offsets.RightHand, recorded.BodySize, recorded.ArmSpan),
+                Calibration = calibration,
                 SourceRate = motion.FrameRate,
                 FileFrame = fileFrame,
             };

@@ -139,6 +139,7 @@ namespace TemporalIK.Tests.Datasets
             var set = FeatureSetFactory.Create(FeatureSetFactory.DefaultName);
             set.Reset();
             set.BodySize = BodySize.FromRestPose(motion.Skeleton);
+            set.Proportions = BodyProportions.FromRestPose(motion.Skeleton);
             var guard = new TrackerInputGuard(set.BodySize);
             var expected = new float[recording.Count * set.InputSize];
             var read = TrackerRecording.Read(rec);

@@ -141,7 +141,7 @@ namespace TemporalIK.Unity
                     };
                     var profile = m_Driver.CalibrationProfile;
                     header.Calibration = new RecordedCalibration(calibration.BodySize, calibration.ArmSpan, offsets,
-                        profile != null ? profile.CapturedAt : "");
+                        profile != null ? profile.CapturedAt : "", calibration.HipHeight);
                 }
             }
             return header;

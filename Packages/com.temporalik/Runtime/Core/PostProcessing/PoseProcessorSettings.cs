@@ -112,6 +112,43 @@ namespace TemporalIK.Core.PostProcessing
         public float ReleaseSeconds;
 
         /// <summary>
+        /// Grounding: feet are locked while in contact (default). Off: the stage only keeps feet above the floor.
+        /// </summary>
+        public bool FootLocking;
+
+        /// <summary>
+        /// Grounding, with a model that outputs foot contacts: a heel or toe touches down when its probability rises
+        /// above this (0 to 1), instead of by <see cref="ContactHeight"/> and <see cref="ContactSpeed"/>.
+        /// </summary>
+        public float ContactProbability;
+
+        /// <summary>
+        /// Grounding, with a model's contacts: a planted heel or toe lifts when its probability falls below this
+        /// (hysteresis, at most <see cref="ContactProbability"/>).
+        /// </summary>
+        public float ReleaseProbability;
+
+        /// <summary>
+        /// Grounding, with a model's contacts: how far the whole body may lower (eased) so that a leg reaches its
+        /// locked foot, metres; a lock that needs more breaks and releases.
+        /// </summary>
+        public float MaxHipDrop;
+
+        /// <summary>
+        /// With a model's contacts: the time constant (seconds) with which a held lock follows the network's foot over
+        /// the floor, so the lock settles on the network's estimate of where the foot stands rather than on where it
+        /// touched down (0: the lock stays where contact began).
+        /// </summary>
+        public float LockFollowSeconds;
+
+        /// <summary>
+        /// With a model's contacts: a held foot that the leg cannot reach (even with the body lowered by
+        /// <see cref="MaxHipDrop"/>) slides towards the network's foot only as far as the leg needs, and stays
+        /// planted; false: the lock breaks and releases.
+        /// </summary>
+        public bool SlideOutOfReach;
+
+        /// <summary>
         /// The defaults: every stage on, whole body, parameters measured on the validation mocap (post-processing.md).
         /// </summary>
         public static PoseProcessorSettings Default => new PoseProcessorSettings
@@ -140,6 +177,12 @@ namespace TemporalIK.Core.PostProcessing
             MaxLockDistance = 0.25f,
             TouchDownSeconds = 0.06f,
             ReleaseSeconds = 0.2f,
+            FootLocking = true,
+            ContactProbability = 0.6f,
+            ReleaseProbability = 0.4f,
+            MaxHipDrop = 0f,
+            LockFollowSeconds = 3f,
+            SlideOutOfReach = true,
         };
 
         /// <summary>The defaults with every stage off (the chain passes poses through).</summary>
@@ -183,6 +226,14 @@ namespace TemporalIK.Core.PostProcessing
             Positive(MaxLockDistance, nameof(MaxLockDistance));
             NotNegative(TouchDownSeconds, nameof(TouchDownSeconds));
             NotNegative(ReleaseSeconds, nameof(ReleaseSeconds));
+            if (!(ContactProbability > 0 && ContactProbability < 1))
+                throw new ArgumentOutOfRangeException(nameof(ContactProbability), ContactProbability,
+                    "must be between 0 and 1 (exclusive)");
+            if (!(ReleaseProbability >= 0 && ReleaseProbability <= ContactProbability))
+                throw new ArgumentOutOfRangeException(nameof(ReleaseProbability), ReleaseProbability,
+                    $"must be between 0 and ContactProbability ({ContactProbability})");
+            NotNegative(MaxHipDrop, nameof(MaxHipDrop));
+            NotNegative(LockFollowSeconds, nameof(LockFollowSeconds));
             if (BodyMode != BodyMode.FullBody && BodyMode != BodyMode.UpperBody)
                 throw new ArgumentOutOfRangeException(nameof(BodyMode), BodyMode, "must be FullBody or UpperBody");
         }

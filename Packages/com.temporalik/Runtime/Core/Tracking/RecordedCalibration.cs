@@ -5,14 +5,19 @@ namespace TemporalIK.Core.Tracking
 {
     /// <summary>
     /// The calibration in force when a recording was made (taken before it, usually from a T-pose): the wearer's body
-    /// size and arm span and the device offsets, as a recording's header carries them. As JSON:
-    /// <c>{ "bodySize": 1.62, "armSpan": 1.55, "capturedAt": "2026-05-01T10:00:00Z", "deviceOffsets": { ... } }</c>
-    /// with the offsets in the <see cref="DeviceOffsets"/> form (each device's placement on its joint).
+    /// size, arm span and (when stated) hip height, and the device offsets, as a recording's header carries them. As
+    /// JSON: <c>{ "bodySize": 1.62, "armSpan": 1.55, "hipHeight": 0.95, "capturedAt": "2026-05-01T10:00:00Z",
+    /// "deviceOffsets": { ... } }</c> with the offsets in the <see cref="DeviceOffsets"/> form (each device's placement
+    /// on its joint); <c>armSpan</c> and <c>hipHeight</c> 0 or absent are unknown.
     /// </summary>
     public sealed class RecordedCalibration
     {
-        /// <summary>A calibration of the given body size, arm span and offsets (null: identity).</summary>
-        public RecordedCalibration(float bodySize, float armSpan, DeviceOffsets offsets = null, string capturedAt = "")
+        /// <summary>
+        /// A calibration of the given body size, arm span (0: unknown), offsets (null: identity) and hip height (0:
+        /// unknown).
+        /// </summary>
+        public RecordedCalibration(float bodySize, float armSpan, DeviceOffsets offsets = null, string capturedAt = "",
+            float hipHeight = 0)
         {
             if (!(bodySize > 0.5f && bodySize < 3f))
                 throw new ArgumentOutOfRangeException(nameof(bodySize), bodySize,
@@ -20,8 +25,12 @@ namespace TemporalIK.Core.Tracking
             if (!(armSpan >= 0f && armSpan < 4f))
                 throw new ArgumentOutOfRangeException(nameof(armSpan), armSpan,
                     "the arm span must be between 0 and 4 metres (0: unknown)");
+            if (!(hipHeight >= 0f && hipHeight < 3f))
+                throw new ArgumentOutOfRangeException(nameof(hipHeight), hipHeight,
+                    "the hip height must be between 0 and 3 metres (0: unknown)");
             BodySize = bodySize;
             ArmSpan = armSpan;
+            HipHeight = hipHeight;
             Offsets = offsets ?? DeviceOffsets.Identity;
             CapturedAt = capturedAt ?? "";
         }
@@ -31,6 +40,9 @@ namespace TemporalIK.Core.Tracking
 
         /// <summary>Wrist-to-wrist distance in the T-pose, metres (0: unknown).</summary>
         public float ArmSpan { get; }
+
+        /// <summary>Height of the hips joint above the floor standing, metres (0: unknown).</summary>
+        public float HipHeight { get; }
 
         /// <summary>Each device's placement on its joint.</summary>
         public DeviceOffsets Offsets { get; }
@@ -42,6 +54,7 @@ namespace TemporalIK.Core.Tracking
         public JsonValue ToJson()
         {
             var json = JsonValue.NewObject().Set("bodySize", BodySize).Set("armSpan", ArmSpan);
+            if (HipHeight > 0) json.Set("hipHeight", HipHeight);
             if (CapturedAt.Length > 0) json.Set("capturedAt", CapturedAt);
             return json.Set("deviceOffsets", Offsets.ToJson());
         }
@@ -51,7 +64,7 @@ namespace TemporalIK.Core.Tracking
         {
             if (json.Kind != JsonKind.Object)
                 throw json.Error("expected an object with \"bodySize\", \"armSpan\" and \"deviceOffsets\"");
-            float bodySize = 0, armSpan = 0;
+            float bodySize = 0, armSpan = 0, hipHeight = 0;
             string capturedAt = "";
             DeviceOffsets offsets = null;
             bool hasBodySize = false;
@@ -72,6 +85,11 @@ namespace TemporalIK.Core.Tracking
                         if (!(armSpan >= 0f && armSpan < 4f))
                             throw value.Error($"armSpan: expected 0 to 4 m (0: unknown), found {armSpan}");
                         break;
+                    case "hipHeight":
+                        hipHeight = Number(value, "hipHeight");
+                        if (!(hipHeight >= 0f && hipHeight < 3f))
+                            throw value.Error($"hipHeight: expected 0 (unknown) to 3 m, found {hipHeight}");
+                        break;
                     case "capturedAt":
                         capturedAt = value.Kind == JsonKind.String ? value.AsString()
                             : throw value.Error("capturedAt: expected a string (UTC, ISO 8601)");
@@ -81,11 +99,11 @@ namespace TemporalIK.Core.Tracking
                         break;
                     default:
                         throw value.Error($"unknown member \"{member.Key}\"; expected \"bodySize\", \"armSpan\", " +
-                                          "\"capturedAt\" or \"deviceOffsets\"");
+                                          "\"hipHeight\", \"capturedAt\" or \"deviceOffsets\"");
                 }
             }
             if (!hasBodySize) throw json.Error("the calibration lacks \"bodySize\" (standing head height, metres)");
-            return new RecordedCalibration(bodySize, armSpan, offsets, capturedAt);
+            return new RecordedCalibration(bodySize, armSpan, offsets, capturedAt, hipHeight);
         }
 
         static float Number(JsonValue value, string what) =>
