@@ -169,6 +169,43 @@ namespace TemporalIK.Tests.Tools
         }
 
         [Test]
+        public void DatasetBuildTakesTheFolderAlignWroteAsAPair()
+        {
+            var (rec, take, _) = Pair();
+            var aligned = Path.Combine(m_Dir, "aligned");
+            Assert.That(Run("align", rec, take, "-o", aligned).Code, Is.EqualTo(0));
+            var data = Path.Combine(m_Dir, "data");
+
+            var (code, output, errors) = Run("dataset", "build", "--pair", aligned, "-o", data, "--json");
+
+            Assert.That(code, Is.EqualTo(0), errors + output);
+            var description = Core.Serialization.JsonValue.ReadFile(Path.Combine(data, "dataset.json"));
+            var source = description["sources"].Items.Single();
+            Assert.That(source["source"].AsString(), Is.EqualTo("aligned/rec.csv=take.bvh"));
+            Assert.That(description["trackers"]["synthesis"].AsString(), Does.Contain("aligned pairs"));
+        }
+
+        [Test]
+        public void DatasetBuildWantsInputsOrPairs()
+        {
+            // dataset build reports its own option errors on the process's error stream.
+            var previous = Console.Error;
+            var errors = new StringWriter();
+            Console.SetError(errors);
+            try
+            {
+                var (code, _, _) = Run("dataset", "build", "-o", Path.Combine(m_Dir, "data"));
+
+                Assert.That(code, Is.EqualTo(2));
+                Assert.That(errors.ToString(), Does.Contain("--pair"));
+            }
+            finally
+            {
+                Console.SetError(previous);
+            }
+        }
+
+        [Test]
         public void OffsetsRefusesAPairThatIsNotAligned()
         {
             var (rec, take, _) = Pair();
