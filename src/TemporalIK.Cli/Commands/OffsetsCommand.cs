@@ -44,13 +44,24 @@ namespace TemporalIK.Cli.Commands
             {
                 Description = "The tracking space is the mocap's (do not solve the turn and move between them).",
             };
+            var rewrite = new Option<FileInfo>("--rewrite")
+            {
+                Description = "Write the recording moved into the take's space (the solved turn and move undone) to " +
+                              "this CSV, for 'dataset build --pair': its header keeps the calibration it has (the " +
+                              "T-pose taken before recording, as at run time) or, without one, gets the solved " +
+                              "offsets with the take's body size.",
+            };
+            var solvedCalibration = new Option<bool>("--solved-calibration")
+            {
+                Description = "With --rewrite: put the solved offsets in the header even when it has a calibration.",
+            };
             var json = new Option<bool>("--json") { Description = "Print the solution as JSON." };
             var options = new AlignmentOptionSet();
             var command = new Command("offsets",
                 "Solve each device's offset on its joint (rotation and position) from a recording made with a mocap " +
                 "suit on, with residuals; write them as device offsets JSON and optionally a Calibration Profile.")
             {
-                recording, take, output, profile, aligned, sameSpace, json,
+                recording, take, output, profile, aligned, sameSpace, rewrite, solvedCalibration, json,
             };
             options.AddTo(command);
             command.SetAction(parse =>
@@ -99,8 +110,27 @@ namespace TemporalIK.Cli.Commands
                         Path.GetFileName(takePath),
                         DateTime.UtcNow.ToString("yyyy-MM-dd'T'HH:mm:ss'Z'", CultureInfo.InvariantCulture));
 
+                var rewritePath = parse.GetValue(rewrite)?.FullName;
+                string kept = null;
+                if (rewritePath != null)
+                {
+                    var header = rec.Header?.Calibration;
+                    bool solved = header == null || parse.GetValue(solvedCalibration);
+                    kept = solved ? "the solved offsets" : "its own calibration";
+                    var recorded = solved
+                        ? new RecordedCalibration(calibration.BodySize, calibration.ArmSpan, offsets,
+                            DateTime.UtcNow.ToString("yyyy-MM-dd'T'HH:mm:ss'Z'", CultureInfo.InvariantCulture),
+                            calibration.HipHeight)
+                        : null;
+                    var moved = PairOffsets.IntoTakeSpace(rec, solution, recorded);
+                    var rewriteFolder = Path.GetDirectoryName(rewritePath);
+                    if (!string.IsNullOrEmpty(rewriteFolder)) Directory.CreateDirectory(rewriteFolder);
+                    moved.Write(rewritePath);
+                }
+
                 var text = parse.InvocationConfiguration.Output;
                 var report = Json(solution, rec.Header?.Calibration, calibration, alignment, outPath, profilePath);
+                if (rewritePath != null) report.Set("rewritten", rewritePath);
                 if (parse.GetValue(json)) text.WriteLine(report.ToJson(true));
                 else
                 {
@@ -116,6 +146,9 @@ namespace TemporalIK.Cli.Commands
                                                                     $"{calibration.BodySize:0.000} m, arm span " +
                                                                     $"{calibration.ArmSpan:0.000} m, hip height " +
                                                                     $"{calibration.HipHeight:0.000} m)" : "")));
+                    if (rewritePath != null)
+                        console.MarkupLine(Markup.Escape(
+                            $"wrote {rewritePath}: the recording in the take's space, its header with {kept}"));
                 }
                 return 0;
             });

@@ -27,6 +27,38 @@ namespace TemporalIK.Tools.Alignment
         }
 
         /// <summary>
+        /// A copy of <paramref name="recording"/> in the take's space: every device pose moved by the inverse of the
+        /// solved space transform (the turn and the floor move), tracked flags and times kept. Its header is the
+        /// recording's with <paramref name="calibration"/> as the calibration (null: the header's own is kept).
+        /// A pair for training must be in one space: the targets are read in the frame the devices' head gives.
+        /// </summary>
+        public static TrackerRecording IntoTakeSpace(TrackerRecording recording, DeviceOffsetSolution solution,
+            RecordedCalibration calibration)
+        {
+            var inverse = System.Numerics.Quaternion.Conjugate(solution.SpaceRotation);
+            var move = solution.SpaceTranslation;
+            var result = new TrackerRecording();
+            result.Frames.Capacity = recording.Count;
+            foreach (var frame in recording.Frames)
+            {
+                var moved = frame;
+                for (int d = 0; d < 3; d++)
+                {
+                    var device = (TrackerDevice)d;
+                    var pose = frame[device];
+                    pose.Position = System.Numerics.Vector3.Transform(pose.Position - move, inverse);
+                    var q = inverse * pose.Rotation;
+                    if (q.LengthSquared() > 1e-12f) pose.Rotation = System.Numerics.Quaternion.Normalize(q);
+                    moved[device] = pose;
+                }
+                result.Frames.Add(moved);
+            }
+            result.Header = recording.Header?.Clone() ?? new TrackerRecordingHeader();
+            if (calibration != null) result.Header.Calibration = calibration;
+            return result;
+        }
+
+        /// <summary>
         /// Solves the offsets over take frames <paramref name="first"/> to <paramref name="last"/> placed on the
         /// recording by <paramref name="clock"/>; <paramref name="sameSpace"/> takes the mocap's space for the tracking
         /// space instead of solving the turn and move between them.

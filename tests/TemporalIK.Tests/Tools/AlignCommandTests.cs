@@ -169,6 +169,33 @@ namespace TemporalIK.Tests.Tools
         }
 
         [Test]
+        public void OffsetsRewriteMovesTheAlignedRecordingIntoTheTakesSpaceWithTheSolvedCalibration()
+        {
+            var (rec, take, _) = Pair();
+            var aligned = Path.Combine(m_Dir, "aligned");
+            Assert.That(Run("align", rec, take, "-o", aligned).Code, Is.EqualTo(0));
+            var alignedRec = Path.Combine(aligned, "rec.csv");
+            var alignedTake = Path.Combine(aligned, "take.bvh");
+
+            var (code, output, errors) = Run("offsets", alignedRec, alignedTake, "--aligned", "-o",
+                Path.Combine(m_Dir, "offsets.json"), "--rewrite", alignedRec);
+
+            Assert.That(code, Is.EqualTo(0), errors);
+            Assert.That(output, Does.Contain("the solved offsets"));
+            var moved = TrackerRecording.Read(alignedRec);
+            var cut = MocapTake.Load(alignedTake);
+            Assert.That(moved.Header.Calibration, Is.Not.Null);
+            double worst = 0;
+            for (int k = 0; k < cut.FrameCount; k += 5)
+            {
+                var expected = Planted.RightHand.Apply(cut.JointPosition(TrackerDevice.RightHand, k),
+                    cut.JointRotation(TrackerDevice.RightHand, k));
+                worst = Math.Max(worst, Vector3.Distance(expected.Position, moved.Frames[k].RightHand.Position));
+            }
+            Assert.That(worst * 1000, Is.LessThan(12), "mm: the devices on their joints in the take's space");
+        }
+
+        [Test]
         public void DatasetBuildTakesTheFolderAlignWroteAsAPair()
         {
             var (rec, take, _) = Pair();
