@@ -71,6 +71,27 @@ namespace TemporalIK.Tests.Tracking
         }
 
         [Test]
+        public void ASessionFrameAllocatesNothingWithinTheReservedRoom()
+        {
+            var samples =
+                new System.Collections.Generic.List<TrackerFrame>(Inference.SyntheticTracking.Sampled(90, 20));
+            var source = new LiveSource(samples);
+            var session = new TrackerRecordingSession();
+            session.Start(RecordingFixture.Header(), 2000);
+            int frame = 0;
+            void Frames()
+            {
+                for (int k = 0; k < 400; k++)
+                {
+                    source.Shown = ++frame;
+                    session.Update(source);
+                }
+            }
+            Assert.That(Allocations.Of(Frames), Is.EqualTo(0));
+            Assert.That(session.SampleCount, Is.GreaterThanOrEqualTo(400));
+        }
+
+        [Test]
         public void TheHeaderReadsBackWhole()
         {
             var recording = TrackerRecording.Parse(RecordingFixture.Expected, "fixture.csv");
