@@ -106,6 +106,16 @@ namespace TemporalIK.Cli.Commands
                 Description = "Reshape each yaw copy's body to a hip height (head heights) uniform in MIN:MAX " +
                     "(e.g. 0.56:0.72; default: each take's own)",
             };
+            var unknownArmSpan = new Option<float>("--unknown-arm-span")
+            {
+                Description = "Probability that a sequence tells the network no arm span (as without a T-pose)",
+                DefaultValueFactory = _ => 0f,
+            };
+            var unknownHipHeight = new Option<float>("--unknown-hip-height")
+            {
+                Description = "Probability that a sequence tells the network no hip height (as for most wearers)",
+                DefaultValueFactory = _ => 0f,
+            };
             var minFrames = new Option<int>("--min-frames")
             {
                 Description = "Drop sequences shorter than this many ticks",
@@ -134,7 +144,7 @@ namespace TemporalIK.Cli.Commands
             foreach (
                 var o in new Option[]
                 { output, fps, mirror, yawCopies, seed, features, offsets, scale, speed, dropouts, boneScale, armSpan,
-                    hipHeight, minFrames, jobs, strict, json, pairs })
+                    hipHeight, unknownArmSpan, unknownHipHeight, minFrames, jobs, strict, json, pairs })
                 cmd.Options.Add(o);
             cmd.SetAction(parse =>
             {
@@ -148,6 +158,8 @@ namespace TemporalIK.Cli.Commands
                     Seed = parse.GetValue(seed),
                     Features = parse.GetValue(features),
                     BoneScale = parse.GetValue(boneScale),
+                    UnknownArmSpan = parse.GetValue(unknownArmSpan),
+                    UnknownHipHeight = parse.GetValue(unknownHipHeight),
                     DropoutsPerMinute = parse.GetValue(dropouts),
                     MinFrames = parse.GetValue(minFrames),
                     Jobs = parse.GetValue(jobs),

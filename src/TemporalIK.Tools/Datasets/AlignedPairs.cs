@@ -43,10 +43,9 @@ namespace TemporalIK.Tools.Datasets
                 int ni = set.InputSize, no = set.OutputSize;
                 set.Reset();
                 set.BodySize = Calibration?.BodySize ?? BodySize.FromRestPose(motion.Skeleton);
-                // As at run time, what the calibration measured; the rest from the take (the runtime would take the
-                // model's typical body, which the data set does not know yet).
-                var rest = BodyProportions.FromRestPose(motion.Skeleton);
-                set.Proportions = Calibration?.ProportionsOr(rest) ?? rest;
+                // As at run time: what the calibration measured, the rest unknown (0); without a calibration, the
+                // take's own.
+                set.Proportions = Calibration?.Proportions ?? BodyProportions.FromRestPose(motion.Skeleton);
                 var guard = new TrackerInputGuard(set.BodySize);
                 var cursor = new RecordingCursor(guard, Calibration, Recording.Frames,
                     PosePredictor.DefaultMaxInterpolationGap);

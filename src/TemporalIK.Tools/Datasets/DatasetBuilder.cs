@@ -78,6 +78,11 @@ namespace TemporalIK.Tools.Datasets
                 throw new ArgumentException(
                     $"--dropouts must be 0 or more per minute, found {options.DropoutsPerMinute}");
             }
+            if (!(options.UnknownArmSpan >= 0 && options.UnknownArmSpan <= 1)
+                || !(options.UnknownHipHeight >= 0 && options.UnknownHipHeight <= 1))
+                throw new ArgumentException(
+                    $"--unknown-arm-span and --unknown-hip-height are probabilities, 0 to 1; found " +
+                    $"{options.UnknownArmSpan} and {options.UnknownHipHeight}");
             CheckRange(options.ArmSpanRange, BodyProportions.MinArmSpan, BodyProportions.MaxArmSpan, "--arm-span");
             CheckRange(options.HipHeightRange, BodyProportions.MinHipHeight, BodyProportions.MaxHipHeight,
                 "--hip-height");
@@ -148,6 +153,9 @@ namespace TemporalIK.Tools.Datasets
 
             /// <summary>The proportions of the sequence's body (its rest pose).</summary>
             public BodyProportions Proportions { get; set; }
+
+            /// <summary>The proportions its inputs tell the network: the body's, or 0 where left unknown.</summary>
+            public BodyProportions Given { get; set; }
 
             /// <summary>Whether this is the mirror image of the take.</summary>
             public bool Mirrored { get; set; }
@@ -505,14 +513,26 @@ namespace TemporalIK.Tools.Datasets
                     ? TrackingLosses.Draw(variant.FrameCount, variant.FrameRate, m_Options.DropoutsPerMinute, random)
                     : null;
                 var name = result.File.Name;
+                var given = GivenProportions(variant.Skeleton, random);
                 result.Sequences.Add(Encode(variant, name, rig, segment, sourceStart, sourceEnd, false,
-                    yaw, scale, speed, losses, set, synthesizer, pose, pair));
+                    yaw, scale, speed, losses, set, synthesizer, pose, pair, given));
                 if (m_Options.Mirror && pair == null)
                 {
                     result.Sequences.Add(Encode(MotionEdits.Mirror(variant), name, rig, segment, sourceStart, sourceEnd,
-                        true, yaw, scale, speed, TrackingLosses.Mirror(losses), set, synthesizer, pose));
+                        true, yaw, scale, speed, TrackingLosses.Mirror(losses), set, synthesizer, pose, null, given));
                 }
             }
+        }
+
+        // The proportions the network is told for a sequence: its body's own, each left unknown (0) with its
+        // probability, as at run time without a T-pose or a stated hip height. Drawn only when asked for.
+        BodyProportions GivenProportions(Skeleton skeleton, Random random)
+        {
+            var own = BodyProportions.FromRestPose(skeleton);
+            float arm = own.ArmSpan, hips = own.HipHeight;
+            if (m_Options.UnknownArmSpan > 0 && random.NextDouble() < m_Options.UnknownArmSpan) arm = 0;
+            if (m_Options.UnknownHipHeight > 0 && random.NextDouble() < m_Options.UnknownHipHeight) hips = 0;
+            return new BodyProportions(arm, hips);
         }
 
         // A value uniform in the range, or the body's own where no range is given.
@@ -532,7 +552,8 @@ namespace TemporalIK.Tools.Datasets
 
         Sequence Encode(SkeletalMotion motion, string source, string rig, int segment, int sourceStart, int sourceEnd,
             bool mirrored, double yaw, float scale, float speed, byte[] losses, IFeatureSet set,
-            TrackerSynthesizer synthesizer, CanonicalPose pose, AlignedPairs.Loaded pair = null)
+            TrackerSynthesizer synthesizer, CanonicalPose pose, AlignedPairs.Loaded pair = null,
+            BodyProportions? given = null)
         {
             int frames = motion.FrameCount, inputs = set.InputSize, outputs = set.OutputSize;
             var sequence = new Sequence
@@ -559,7 +580,8 @@ namespace TemporalIK.Tools.Datasets
                 sequence.BodySize = pair.Encode(motion, sourceStart, set, pose, sequence.Inputs, sequence.Targets);
                 if (set.HasContacts) WriteContactLabels(motion, set, sequence.Targets);
             }
-            else EncodeMotion(motion, set, synthesizer, pose, sequence.Inputs, sequence.Targets, losses);
+            else EncodeMotion(motion, set, synthesizer, pose, sequence.Inputs, sequence.Targets, losses, given);
+            sequence.Given = set.Proportions;
             return sequence;
         }
 
@@ -578,13 +600,14 @@ namespace TemporalIK.Tools.Datasets
         /// Per frame, a bit (1 &lt;&lt; device) for each device reported lost then, or null; the inputs of such a take
         /// go through the runtime's <see cref="TrackerInputGuard"/>, as they would at run time.
         /// </param>
+        /// <param name="given">The proportions the network is told (0: unknown); null: the rest pose's.</param>
         public static void EncodeMotion(SkeletalMotion motion, IFeatureSet set, TrackerSynthesizer synthesizer,
-            CanonicalPose pose, float[] inputs, float[] targets, byte[] losses = null)
+            CanonicalPose pose, float[] inputs, float[] targets, byte[] losses = null, BodyProportions? given = null)
         {
             int ni = set.InputSize, no = set.OutputSize;
             set.Reset();
             set.BodySize = BodySize.FromRestPose(motion.Skeleton);
-            set.Proportions = BodyProportions.FromRestPose(motion.Skeleton);
+            set.Proportions = given ?? BodyProportions.FromRestPose(motion.Skeleton);
             var guard = losses != null ? new TrackerInputGuard(set.BodySize) : null;
             for (int f = 0; f < motion.FrameCount; f++)
             {
@@ -712,6 +735,7 @@ namespace TemporalIK.Tools.Datasets
                     .Set("bodySize", s.BodySize)
                     .Set("armSpan", s.Proportions.ArmSpan)
                     .Set("hipHeight", s.Proportions.HipHeight)
+                    .Set("given", JsonValue.FromFloats(new[] { s.Given.ArmSpan, s.Given.HipHeight }))
                     .Set("mirrored", s.Mirrored)
                     .Set("yawDegrees", Math.Round(s.YawDegrees, 3))
                     .Set("scale", s.Scale)
@@ -750,6 +774,8 @@ namespace TemporalIK.Tools.Datasets
                     .Set("boneScale", m_Options.BoneScale)
                     .Set("armSpan", RangeJson(m_Options.ArmSpanRange))
                     .Set("hipHeight", RangeJson(m_Options.HipHeightRange))
+                    .Set("unknownArmSpan", m_Options.UnknownArmSpan)
+                    .Set("unknownHipHeight", m_Options.UnknownHipHeight)
                     .Set("bodies", "with armSpan or hipHeight ranges, each yaw copy is first reshaped to proportions " +
                         "uniform in them (head heights; the take's own where none is given): upper arms and forearms " +
                         "to the arm span, thighs and shins to the hip height, the spine keeping the head height " +

@@ -73,6 +73,18 @@ namespace TemporalIK.Tools.Datasets
         /// </summary>
         public (float Min, float Max)? HipHeightRange { get; set; }
 
+        /// <summary>
+        /// Probability that a sequence's inputs leave the arm span unknown (0), as for a wearer without a T-pose, so the
+        /// network learns to do without it.
+        /// </summary>
+        public float UnknownArmSpan { get; set; }
+
+        /// <summary>
+        /// Probability that a sequence's inputs leave the hip height unknown (0), as for most wearers (a T-pose does
+        /// not show it).
+        /// </summary>
+        public float UnknownHipHeight { get; set; }
+
         /// <summary>Write nothing when any file cannot be used.</summary>
         public bool Strict { get; set; }
 

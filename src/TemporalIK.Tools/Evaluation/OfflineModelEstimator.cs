@@ -38,7 +38,7 @@ namespace TemporalIK.Tools.Evaluation
 
         /// <inheritdoc/>
         public void SetArmSpan(float headHeights) =>
-            m_Predictor.Proportions = m_Predictor.Metadata.ReferenceProportions.WithArmSpan(headHeights);
+            m_Predictor.Proportions = new BodyProportions(headHeights, 0);
 
         /// <inheritdoc />
         public CanonicalPose Pose => m_Pose;

@@ -194,8 +194,8 @@ namespace TemporalIK.Inference
         }
 
         /// <summary>
-        /// The avatar's proportions (arm span and hip height in head heights): the calibration's where measured, else
-        /// the model's reference. A model that takes them is fed them, and poses go on a skeleton of them.
+        /// The avatar's proportions (arm span and hip height in head heights): the calibration's where measured, else 0
+        /// (unknown). A model that takes them is fed them, and poses go on a skeleton of them.
         /// </summary>
         public BodyProportions Proportions
         {
@@ -731,7 +731,7 @@ namespace TemporalIK.Inference
         {
             m_Skeleton = m_ReferenceSkeleton;
             m_BodySize = Metadata.ReferenceBodySize;
-            m_Proportions = Metadata.ReferenceProportions;
+            m_Proportions = BodyProportions.Unknown;
             m_Features.BodySize = m_BodySize;
             m_Features.Proportions = m_Proportions;
             m_RestHeadFromHips = RestHeadFromHips(m_Skeleton);
@@ -765,9 +765,8 @@ namespace TemporalIK.Inference
 
         void SetBody(BodyCalibration calibration)
         {
-            var reference = Metadata.ReferenceProportions;
             SetBodySize(calibration?.BodySize ?? Metadata.ReferenceBodySize,
-                calibration?.ProportionsOr(reference) ?? reference);
+                calibration?.Proportions ?? BodyProportions.Unknown);
         }
 
         void SetBodySize(float value, BodyProportions proportions)
@@ -781,7 +780,8 @@ namespace TemporalIK.Inference
             m_Features.BodySize = value;
             m_Features.Proportions = proportions;
             m_Guard.BodySize = value;
-            bool reference = !Metadata.TakesProportions || proportions == Metadata.ReferenceProportions;
+            bool reference = !Metadata.TakesProportions
+                || !(proportions.KnowsArmSpan || proportions.KnowsHipHeight);
             m_Skeleton = m_Crowd != null ? m_Crowd.SkeletonFor(value, proportions)
                 : value == Metadata.ReferenceBodySize && reference ? m_ReferenceSkeleton
                 : Metadata.SkeletonFor(value, proportions);

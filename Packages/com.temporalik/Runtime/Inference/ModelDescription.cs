@@ -102,12 +102,13 @@ namespace TemporalIK.Inference
         /// <summary>
         /// The skeleton poses are put on for a wearer of <paramref name="bodySize"/> metres and
         /// <paramref name="proportions"/>: the reference scaled to the body size, and reshaped to the proportions when
-        /// the network takes them (<see cref="TakesProportions"/>) and they differ from the reference's.
+        /// the network takes them (<see cref="TakesProportions"/>), as far as they are known.
         /// </summary>
         public Skeleton SkeletonFor(float bodySize, BodyProportions proportions)
         {
             var scaled = Core.Features.ReferenceSkeleton.Scale(ReferenceSkeleton, bodySize);
-            return TakesProportions && proportions != ReferenceProportions ? proportions.Apply(scaled) : scaled;
+            return TakesProportions && (proportions.KnowsArmSpan || proportions.KnowsHipHeight)
+                ? proportions.Apply(scaled) : scaled;
         }
 
         /// <summary>LSTM layers (<c>lstm.layers</c>, the graph's state tensors agree).</summary>

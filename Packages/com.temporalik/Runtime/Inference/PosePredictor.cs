@@ -74,7 +74,7 @@ namespace TemporalIK.Inference
                 m_Pose = new CanonicalPose(m_Skeleton);
                 m_Decoded = new CanonicalPose(m_Skeleton);
                 m_BodySize = Metadata.ReferenceBodySize;
-                m_Proportions = Metadata.ReferenceProportions;
+                m_Proportions = BodyProportions.Unknown;
                 m_Features.Proportions = m_Proportions;
                 Calibration = calibration;
             }
@@ -106,14 +106,13 @@ namespace TemporalIK.Inference
             {
                 ThrowIfDisposed();
                 m_Calibration = value;
-                SetBody(value?.BodySize ?? Metadata.ReferenceBodySize,
-                    value?.ProportionsOr(Metadata.ReferenceProportions) ?? Metadata.ReferenceProportions);
+                SetBody(value?.BodySize ?? Metadata.ReferenceBodySize, value?.Proportions ?? BodyProportions.Unknown);
             }
         }
 
         /// <summary>
-        /// The wearer's proportions (arm span and hip height in head heights; from <see cref="Calibration"/>, the
-        /// model's reference where not measured). A model that takes them
+        /// The wearer's proportions (arm span and hip height in head heights; from <see cref="Calibration"/>, 0 where
+        /// not measured). A model that takes them
         /// (<see cref="ModelDescription.TakesProportions"/>) is fed them every tick and poses go on a skeleton of these
         /// proportions. Setting it allocates (the skeleton).
         /// </summary>

@@ -69,11 +69,10 @@ namespace TemporalIK.Core.Calibration
 
         /// <summary>
         /// The body's proportions as a model takes them: the measured arm span and the stated hip height over the
-        /// body size, each taken from <paramref name="typical"/> (a model's reference body) where not measured.
+        /// body size, each 0 (unknown) where not measured.
         /// </summary>
-        public BodyProportions ProportionsOr(BodyProportions typical) => new BodyProportions(
-            ArmSpan > 0 ? ArmSpan / BodySize : typical.ArmSpan,
-            HipHeight > 0 ? HipHeight / BodySize : typical.HipHeight);
+        public BodyProportions Proportions => new BodyProportions(
+            ArmSpan > 0 ? ArmSpan / BodySize : 0, HipHeight > 0 ? HipHeight / BodySize : 0);
 
         /// <summary>Arm span over head height; a model skeleton's own ratio tells how far this user differs.</summary>
         public float ArmSpanRatio => ArmSpan / BodySize;

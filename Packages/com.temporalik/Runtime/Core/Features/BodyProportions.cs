@@ -8,8 +8,9 @@ namespace TemporalIK.Core.Features
     /// A body's proportions beside its size: the arm span (the distance between the wrists in a T-pose) and the hip
     /// height (the hips joint above the floor standing), each as a fraction of the standing head height
     /// (<see cref="BodySize"/>). Two people of one height differ in both; the three devices show the arm span in a
-    /// T-pose but not the legs, so the hip height is the model's typical one unless a user states it. For mocap both
-    /// come from the rest pose.
+    /// T-pose but not the legs, so the hip height is usually unknown. Either may be 0, unknown: a model is told so
+    /// (it was trained with some of each unknown) and infers what it can from the motion. For mocap both come from the
+    /// rest pose.
     /// </summary>
     public readonly struct BodyProportions : IEquatable<BodyProportions>
     {
@@ -19,30 +20,43 @@ namespace TemporalIK.Core.Features
         /// <summary>Lowest and highest hip height, as a fraction of head height, that a body may have.</summary>
         public const float MinHipHeight = 0.3f, MaxHipHeight = 0.8f;
 
-        /// <summary>Proportions of <paramref name="armSpan"/> and <paramref name="hipHeight"/> head heights.</summary>
-        /// <exception cref="ArgumentOutOfRangeException">A ratio is outside its plausible range.</exception>
+        /// <summary>
+        /// Proportions of <paramref name="armSpan"/> and <paramref name="hipHeight"/> head heights, each 0 where not
+        /// known.
+        /// </summary>
+        /// <exception cref="ArgumentOutOfRangeException">A ratio is neither 0 nor in its plausible range.</exception>
         public BodyProportions(float armSpan, float hipHeight)
         {
-            if (!(armSpan >= MinArmSpan && armSpan <= MaxArmSpan))
+            if (!(armSpan == 0 || (armSpan >= MinArmSpan && armSpan <= MaxArmSpan)))
                 throw new ArgumentOutOfRangeException(nameof(armSpan), armSpan,
-                    $"the arm span must be {MinArmSpan} to {MaxArmSpan} head heights");
-            if (!(hipHeight >= MinHipHeight && hipHeight <= MaxHipHeight))
+                    $"the arm span must be 0 (unknown) or {MinArmSpan} to {MaxArmSpan} head heights");
+            if (!(hipHeight == 0 || (hipHeight >= MinHipHeight && hipHeight <= MaxHipHeight)))
                 throw new ArgumentOutOfRangeException(nameof(hipHeight), hipHeight,
-                    $"the hip height must be {MinHipHeight} to {MaxHipHeight} head heights");
+                    $"the hip height must be 0 (unknown) or {MinHipHeight} to {MaxHipHeight} head heights");
             ArmSpan = armSpan;
             HipHeight = hipHeight;
         }
 
-        /// <summary>Wrist-to-wrist distance in a T-pose over the standing head height.</summary>
+        /// <summary>Neither proportion known (the default value).</summary>
+        public static BodyProportions Unknown => default;
+
+        /// <summary>Wrist-to-wrist distance in a T-pose over the standing head height; 0 where not known.</summary>
         public float ArmSpan { get; }
 
-        /// <summary>Height of the hips joint above the floor, standing, over the standing head height.</summary>
+        /// <summary>Height of the hips joint above the floor, standing, over the standing head height; 0 where not
+        /// known.</summary>
         public float HipHeight { get; }
 
-        /// <summary>These proportions with another arm span (head heights).</summary>
+        /// <summary>Whether the arm span is known.</summary>
+        public bool KnowsArmSpan => ArmSpan > 0;
+
+        /// <summary>Whether the hip height is known.</summary>
+        public bool KnowsHipHeight => HipHeight > 0;
+
+        /// <summary>These proportions with another arm span (head heights; 0: unknown).</summary>
         public BodyProportions WithArmSpan(float armSpan) => new BodyProportions(armSpan, HipHeight);
 
-        /// <summary>These proportions with another hip height (head heights).</summary>
+        /// <summary>These proportions with another hip height (head heights; 0: unknown).</summary>
         public BodyProportions WithHipHeight(float hipHeight) => new BodyProportions(ArmSpan, hipHeight);
 
         /// <summary>
@@ -69,7 +83,8 @@ namespace TemporalIK.Core.Features
         /// Per-joint factors for the rest offsets of <paramref name="skeleton"/> (a canonical skeleton, rest pose a
         /// T-pose) that give it these proportions at its own head height: the upper arms and forearms of both sides
         /// stretch alike to the arm span, the thighs and shins to the hip height, and the spine, neck and head take
-        /// up the difference so the head height stays. Other joints keep factor 1.
+        /// up the difference so the head height stays. Other joints keep factor 1, and so do the arms or the legs where
+        /// their proportion is unknown.
         /// </summary>
         public void Factors(Skeleton skeleton, Span<float> factors)
         {
@@ -83,24 +98,29 @@ namespace TemporalIK.Core.Features
             float lowest = Lowest(positions);
             float height = positions[CanonicalSkeleton.Head].Y - lowest;
             for (int j = 0; j < CanonicalSkeleton.JointCount; j++) factors[j] = 1;
-
-            // Arms: each wrist moves along its two bones, linearly in their factor k; solve |u + k v| = span.
             var offsets = skeleton.RestOffsets;
-            var arms = offsets[CanonicalSkeleton.LeftForeArm] + offsets[CanonicalSkeleton.LeftHand];
-            var armsRight = offsets[CanonicalSkeleton.RightForeArm] + offsets[CanonicalSkeleton.RightHand];
-            var v = arms - armsRight;
-            var u = positions[CanonicalSkeleton.LeftHand] - positions[CanonicalSkeleton.RightHand] - v;
-            float span = ArmSpan * height;
-            float a = v.LengthSquared(), b = 2 * Vector3.Dot(u, v), c = u.LengthSquared() - span * span;
-            float discriminant = b * b - 4 * a * c;
-            if (!(a > 1e-12f) || discriminant < 0)
-                throw new ArgumentException($"no arm length gives this skeleton an arm span of {ArmSpan:0.###} head " +
-                    "heights");
-            float arm = (-b + MathF.Sqrt(discriminant)) / (2 * a);
-            if (!(arm > 0))
-                throw new ArgumentException($"the skeleton's shoulders are wider than an arm span of {ArmSpan:0.###}");
-            factors[CanonicalSkeleton.LeftForeArm] = factors[CanonicalSkeleton.LeftHand] = arm;
-            factors[CanonicalSkeleton.RightForeArm] = factors[CanonicalSkeleton.RightHand] = arm;
+
+            if (KnowsArmSpan)
+            {
+                // Arms: each wrist moves along its two bones, linearly in their factor k; solve |u + k v| = span.
+                var arms = offsets[CanonicalSkeleton.LeftForeArm] + offsets[CanonicalSkeleton.LeftHand];
+                var armsRight = offsets[CanonicalSkeleton.RightForeArm] + offsets[CanonicalSkeleton.RightHand];
+                var v = arms - armsRight;
+                var u = positions[CanonicalSkeleton.LeftHand] - positions[CanonicalSkeleton.RightHand] - v;
+                float span = ArmSpan * height;
+                float a = v.LengthSquared(), b = 2 * Vector3.Dot(u, v), c = u.LengthSquared() - span * span;
+                float discriminant = b * b - 4 * a * c;
+                if (!(a > 1e-12f) || discriminant < 0)
+                    throw new ArgumentException(
+                        $"no arm length gives this skeleton an arm span of {ArmSpan:0.###} head heights");
+                float arm = (-b + MathF.Sqrt(discriminant)) / (2 * a);
+                if (!(arm > 0))
+                    throw new ArgumentException(
+                        $"the skeleton's shoulders are wider than an arm span of {ArmSpan:0.###}");
+                factors[CanonicalSkeleton.LeftForeArm] = factors[CanonicalSkeleton.LeftHand] = arm;
+                factors[CanonicalSkeleton.RightForeArm] = factors[CanonicalSkeleton.RightHand] = arm;
+            }
+            if (!KnowsHipHeight) return;
 
             // Legs: the hips stand on the longer leg; its thigh and shin drop the hips by their length's y.
             float thighShin = -Math.Min(
@@ -159,7 +179,9 @@ namespace TemporalIK.Core.Features
         public static bool operator !=(BodyProportions a, BodyProportions b) => !a.Equals(b);
 
         /// <inheritdoc/>
-        public override string ToString() => $"arm span {ArmSpan:0.###}, hip height {HipHeight:0.###} head heights";
+        public override string ToString() =>
+            $"arm span {(KnowsArmSpan ? ArmSpan.ToString("0.###") : "unknown")}, hip height " +
+            $"{(KnowsHipHeight ? HipHeight.ToString("0.###") : "unknown")} (head heights)";
 
         static float Lowest(ReadOnlySpan<Vector3> positions)
         {

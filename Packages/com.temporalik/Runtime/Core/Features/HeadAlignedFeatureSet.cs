@@ -13,7 +13,7 @@ namespace TemporalIK.Core.Features
     /// invariant by construction to where the wearer stands and faces, and to their size.
     /// <para>Inputs (37): head height (1), head rotation (6), head velocity (3); per hand position (3),
     /// rotation (6), velocity (3); the heading's yaw rate in rad/s (1); the body's proportions, arm span and hip
-    /// height in head heights (2, see <see cref="BodyProportions"/>).</para>
+    /// height in head heights, each 0 where not known (2, see <see cref="BodyProportions"/>).</para>
     /// <para>Outputs (133): hips position (3), then the global rotation of each of the 21 canonical joints (6
     /// each), then a contact logit for each foot joint (4: left ankle and toe, right ankle and toe; see
     /// <see cref="FootContacts"/>).</para>
@@ -82,7 +82,7 @@ namespace TemporalIK.Core.Features
 
         readonly int m_Version;
         readonly FeatureField[] m_Inputs, m_Outputs;
-        BodyProportions m_Proportions = TypicalProportions;
+        BodyProportions m_Proportions;
 
         readonly DeviceHold m_Hold = new DeviceHold();
         float m_BodySize = 1;
@@ -135,9 +135,7 @@ namespace TemporalIK.Core.Features
         public BodyProportions Proportions
         {
             get => m_Proportions;
-            set => m_Proportions = value.ArmSpan > 0 ? value
-                : throw new ArgumentException("the proportions are unset (default); give an arm span and hip height",
-                    nameof(value));
+            set => m_Proportions = value;
         }
 
         /// <inheritdoc/>

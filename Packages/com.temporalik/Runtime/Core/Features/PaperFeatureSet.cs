@@ -119,7 +119,7 @@ namespace TemporalIK.Core.Features
         }
 
         /// <inheritdoc/>
-        public BodyProportions Proportions { get; set; } = HeadAlignedFeatureSet.TypicalProportions;
+        public BodyProportions Proportions { get; set; }
 
         /// <inheritdoc/>
         public bool HasContacts => false;

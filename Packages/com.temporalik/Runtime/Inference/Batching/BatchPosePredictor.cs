@@ -48,7 +48,6 @@ namespace TemporalIK.Inference.Batching
         readonly Skeleton[] m_SkeletonCache;
         readonly float[] m_SkeletonSizes;
         readonly BodyProportions[] m_SkeletonProportions;
-        readonly BodyProportions m_ReferenceProportions;
         int m_SkeletonNext;
         int m_Tier;
         AvatarSettings m_Defaults;
@@ -117,7 +116,6 @@ namespace TemporalIK.Inference.Batching
             m_SkeletonCache = new Skeleton[2 * capacity];
             m_SkeletonSizes = new float[2 * capacity];
             m_SkeletonProportions = new BodyProportions[2 * capacity];
-            m_ReferenceProportions = Metadata.ReferenceProportions;
             m_Slots = new AvatarSlot[capacity];
             m_Active = new AvatarSlot[capacity];
             m_RanRow = new bool[capacity];
@@ -332,8 +330,8 @@ namespace TemporalIK.Inference.Batching
         /// </summary>
         internal Skeleton SkeletonFor(float bodySize, BodyProportions proportions)
         {
-            if (!Metadata.TakesProportions) proportions = m_ReferenceProportions;
-            if (bodySize == Metadata.ReferenceBodySize && proportions == m_ReferenceProportions)
+            if (!Metadata.TakesProportions) proportions = BodyProportions.Unknown;
+            if (bodySize == Metadata.ReferenceBodySize && !(proportions.KnowsArmSpan || proportions.KnowsHipHeight))
                 return m_ReferenceSkeleton;
             for (int i = 0; i < m_SkeletonCache.Length; i++)
                 if (m_SkeletonSizes[i] == bodySize && m_SkeletonProportions[i] == proportions
