@@ -114,8 +114,24 @@ namespace TemporalIK.Tests.Datasets
             Build("fk", new[] { take });
             Build("pair", Array.Empty<string>(), new RecordingPair(rec, take));
 
-            Assert.That(CanonicalTestMotion.MaxDifference(Read("pair", "x.npy"), Read("fk", "x.npy")),
+            var pair = Read("pair", "x.npy");
+            var fk = Read("fk", "x.npy");
+            Assert.That(CanonicalTestMotion.MaxDifference(DeviceColumns(pair), DeviceColumns(fk)),
                 Is.LessThan(1e-4f), "devices with their offsets taken off are the joints");
+            // The calibration measured no arm span and no hip height: the network is told they are unknown, as at
+            // run time, while the FK build tells it the take's own.
+            Assert.That(pair[35], Is.EqualTo(0f));
+            Assert.That(pair[36], Is.EqualTo(0f));
+            Assert.That(fk[35], Is.GreaterThan(0.5f));
+        }
+
+        // The columns of each row that come from the devices (all but the two proportions at the end).
+        static float[] DeviceColumns(float[] x)
+        {
+            const int width = 37, devices = 35;
+            var result = new float[x.Length / width * devices];
+            for (int r = 0; r < x.Length / width; r++) Array.Copy(x, r * width, result, r * devices, devices);
+            return result;
         }
 
         [Test]

@@ -41,7 +41,22 @@ namespace TemporalIK.Tests.Features
             Assert.That(() => new BodyProportions(0.2f, 0.6f),
                 Throws.TypeOf<ArgumentOutOfRangeException>().With.Message.Contains("0.5 to 1.5"));
             Assert.That(() => new BodyProportions(0.9f, float.NaN), Throws.TypeOf<ArgumentOutOfRangeException>());
-            Assert.That(() => new HeadAlignedFeatureSet().Proportions = default, Throws.ArgumentException);
+        }
+
+        [Test]
+        public void AnUnknownProportion_IsZero_AndLeavesItsBonesAsTheyAre()
+        {
+            var skeleton = CanonicalTestMotion.Skeleton(1.7f);
+            var own = BodyProportions.FromRestPose(skeleton);
+            var armsOnly = new BodyProportions(own.ArmSpan * 1.1f, 0);
+            Assert.That(armsOnly.KnowsArmSpan && !armsOnly.KnowsHipHeight, Is.True);
+            var shaped = BodyProportions.FromRestPose(armsOnly.Apply(skeleton));
+            Assert.That(shaped.HipHeight, Is.EqualTo(own.HipHeight).Within(1e-5f), "legs kept");
+            Assert.That(shaped.ArmSpan, Is.EqualTo(own.ArmSpan * 1.1f).Within(1e-4f));
+            var none = BodyProportions.FromRestPose(BodyProportions.Unknown.Apply(skeleton));
+            Assert.That(none, Is.EqualTo(own), "nothing known, nothing changed");
+            Assert.That(new HeadAlignedFeatureSet().Proportions, Is.EqualTo(BodyProportions.Unknown),
+                "a stream tells the network nothing until calibration does");
         }
     }
 }
