@@ -329,6 +329,36 @@ namespace TemporalIK.Tests.Datasets
         }
 
         [Test]
+        public void UnknownProportions_AreFedAsZero_InTheAskedShareOfSequences_AndTheTargetsStayTheBodys()
+        {
+            var input = CopyTakes("cmu-val", count: 1);
+            Build(new DatasetOptions { Inputs = new[] { input }, YawCopies = 9, Jobs = 1 }, "known");
+            Build(new DatasetOptions
+            {
+                Inputs = new[] { input }, YawCopies = 9, Jobs = 1, UnknownArmSpan = 0.5f, UnknownHipHeight = 1,
+            }, "unknown");
+            var sequences = JsonValue.ReadFile(Path.Combine(m_Work, "unknown", "dataset.json"))["sequences"].Items
+                .ToArray();
+            var x = NpyWriter.Read(Path.Combine(m_Work, "unknown", "x.npy"), out _, out _);
+            int armUnknown = 0;
+            foreach (var s in sequences)
+            {
+                int start = (int)s["start"].AsDouble();
+                float arm = (float)s["given"][0].AsDouble(), hips = (float)s["given"][1].AsDouble();
+                Assert.That(hips, Is.EqualTo(0f), "every hip height left unknown");
+                Assert.That(x[start * 37 + 36], Is.EqualTo(0f));
+                Assert.That(x[start * 37 + 35], Is.EqualTo(arm));
+                if (arm == 0) armUnknown++;
+                else Assert.That(arm, Is.EqualTo((float)s["armSpan"].AsDouble()).Within(1e-6f), "or the body's own");
+            }
+            Assert.That(armUnknown, Is.InRange(1, sequences.Length - 1), "about half the arm spans left unknown");
+            Assert.That(File.ReadAllBytes(Path.Combine(m_Work, "unknown", "y.npy")),
+                Is.Not.Empty.And.Length.EqualTo(File.ReadAllBytes(Path.Combine(m_Work, "known", "y.npy")).Length));
+            Assert.That(() => new DatasetBuilder(new DatasetOptions { UnknownHipHeight = 2 }),
+                Throws.ArgumentException.With.Message.Contains("probabilities"));
+        }
+
+        [Test]
         public void ASimulatedTrackingLoss_ChangesTheInputsWhileItLasts_AndNeverTheTargets()
         {
             var path = Path.Combine(TestData.RequireData("cmu-val"), s_Takes[0]);
