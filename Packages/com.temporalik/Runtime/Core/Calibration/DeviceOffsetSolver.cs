@@ -1,6 +1,7 @@
 using System;
 using System.Collections.Generic;
 using System.Numerics;
+using TemporalIK.Core.Kinematics;
 using TemporalIK.Core.Tracking;
 
 namespace TemporalIK.Core.Calibration
@@ -69,7 +70,7 @@ namespace TemporalIK.Core.Calibration
             }
 
             double yaw = SameSpace ? 0 : BestYaw(used);
-            var rotations = new Q[3];
+            var rotations = new QuaternionD[3];
             var positions = new V[3];
             var translation = new V(0, 0, 0);
             SolveAt(yaw, used, rotations, positions, ref translation);
@@ -93,7 +94,7 @@ namespace TemporalIK.Core.Calibration
                 fits[d] = new DeviceOffsetFit((TrackerDevice)d, offset, n, rejected[d], rmsP, maxP, rmsR / k_Degree,
                     maxR / k_Degree);
             }
-            return new DeviceOffsetSolution(fits, Q.Yaw(yaw).ToQuaternion(), translation.ToVector3(), !SameSpace);
+            return new DeviceOffsetSolution(fits, QuaternionD.AboutAxis(1, yaw).ToQuaternion(), translation.ToVector3(), !SameSpace);
         }
 
         // ---- rotation
@@ -148,7 +149,7 @@ namespace TemporalIK.Core.Calibration
         // device's sign-aligned sum over its sample count (1 when all agree).
         double RotationScore(double yaw, bool[][] used)
         {
-            var inverse = Q.Yaw(-yaw);
+            var inverse = QuaternionD.AboutAxis(1, -yaw);
             double score = 0;
             int count = 0;
             for (int d = 0; d < 3; d++)
@@ -160,7 +161,7 @@ namespace TemporalIK.Core.Calibration
             return count > 0 ? score / count : 0;
         }
 
-        Q MeanRotation(int device, Q inverseSpace, bool[] used, out int n, bool normalise = true)
+        QuaternionD MeanRotation(int device, QuaternionD inverseSpace, bool[] used, out int n, bool normalise = true)
         {
             var samples = m_Samples[device];
             double x = 0, y = 0, z = 0, w = 0;
@@ -178,17 +179,17 @@ namespace TemporalIK.Core.Calibration
                 w += sign * r.W;
                 n++;
             }
-            var sum = new Q(x, y, z, w);
-            return normalise ? sum.Normalized() : sum;
+            var sum = new QuaternionD(x, y, z, w);
+            return normalise ? sum.Normalized().WithPositiveW() : sum;
         }
 
         // ---- translation -------------------------------------------------------------------------------------------
 
-        void SolveAt(double yaw, bool[][] used, Q[] rotations, V[] positions, ref V translation)
+        void SolveAt(double yaw, bool[][] used, QuaternionD[] rotations, V[] positions, ref V translation)
         {
-            var inverse = Q.Yaw(-yaw);
+            var inverse = QuaternionD.AboutAxis(1, -yaw);
             for (int d = 0; d < 3; d++)
-                rotations[d] = m_Samples[d].Count > 0 ? MeanRotation(d, inverse, used[d], out _) : Q.Identity;
+                rotations[d] = m_Samples[d].Count > 0 ? MeanRotation(d, inverse, used[d], out _) : QuaternionD.Identity;
 
             // Unknowns: the floor move (x, z) unless the spaces are one, then each device's offset position (x, y, z).
             // Each sample: conj(space) · (device - move) = joint + joint rotation · offset.
@@ -203,7 +204,7 @@ namespace TemporalIK.Core.Calibration
                 {
                     if (!used[d][i]) continue;
                     var s = samples[i];
-                    var b = inverse.Rotate(s.DevicePosition) - s.JointPosition;
+                    var b = Rotate(inverse, s.DevicePosition) - s.JointPosition;
                     for (int axis = 0; axis < 3; axis++)
                     {
                         Array.Clear(row, 0, size);
@@ -282,21 +283,21 @@ namespace TemporalIK.Core.Calibration
 
         // ---- residuals ---------------------------------------------------------------------------------------------
 
-        void Errors(in Sample s, Q space, Q rotation, V position, V translation, out double distance,
+        void Errors(in Sample s, QuaternionD space, QuaternionD rotation, V position, V translation, out double distance,
             out double angle)
         {
-            var predicted = space.Rotate(s.JointPosition + s.JointRotation.Rotate(position)) + translation;
+            var predicted = Rotate(space, s.JointPosition + Rotate(s.JointRotation, position)) + translation;
             distance = (predicted - s.DevicePosition).Length;
             var r = (space * s.JointRotation * rotation).Conjugate * s.DeviceRotation;
             double v = Math.Sqrt(r.X * r.X + r.Y * r.Y + r.Z * r.Z);
             angle = 2 * Math.Atan2(v, Math.Abs(r.W));
         }
 
-        int Reject(int device, double yaw, Q rotation, V position, V translation, bool[] used)
+        int Reject(int device, double yaw, QuaternionD rotation, V position, V translation, bool[] used)
         {
             var samples = m_Samples[device];
             if (samples.Count < 10) return 0;
-            var space = Q.Yaw(yaw);
+            var space = QuaternionD.AboutAxis(1, yaw);
             var distances = new double[samples.Count];
             var angles = new double[samples.Count];
             for (int i = 0; i < samples.Count; i++)
@@ -326,11 +327,11 @@ namespace TemporalIK.Core.Calibration
             return sorted[sorted.Length / 2];
         }
 
-        void Residuals(int device, double yaw, Q rotation, V position, V translation, bool[] used,
+        void Residuals(int device, double yaw, QuaternionD rotation, V position, V translation, bool[] used,
             out double rmsPosition, out double maxPosition, out double rmsAngle, out double maxAngle, out int n)
         {
             var samples = m_Samples[device];
-            var space = Q.Yaw(yaw);
+            var space = QuaternionD.AboutAxis(1, yaw);
             double sumP = 0, sumR = 0;
             maxPosition = maxAngle = 0;
             n = 0;
@@ -358,17 +359,17 @@ namespace TemporalIK.Core.Calibration
         readonly struct Sample
         {
             public readonly V DevicePosition;
-            public readonly Q DeviceRotation;
+            public readonly QuaternionD DeviceRotation;
             public readonly V JointPosition;
-            public readonly Q JointRotation;
+            public readonly QuaternionD JointRotation;
 
             public Sample(Vector3 devicePosition, Quaternion deviceRotation, Vector3 jointPosition,
                 Quaternion jointRotation)
             {
                 DevicePosition = new V(devicePosition);
-                DeviceRotation = new Q(deviceRotation);
+                DeviceRotation = QuaternionD.From(deviceRotation);
                 JointPosition = new V(jointPosition);
-                JointRotation = new Q(jointRotation);
+                JointRotation = QuaternionD.From(jointRotation);
             }
         }
 
@@ -398,67 +399,9 @@ namespace TemporalIK.Core.Calibration
             public Vector3 ToVector3() => new Vector3((float)X, (float)Y, (float)Z);
         }
 
-        readonly struct Q
-        {
-            public readonly double X, Y, Z, W;
-
-            public Q(double x, double y, double z, double w)
-            {
-                X = x;
-                Y = y;
-                Z = z;
-                W = w;
-            }
-
-            public Q(Quaternion q) : this(q.X, q.Y, q.Z, q.W)
-            {
-            }
-
-            public static Q Identity => new Q(0, 0, 0, 1);
-
-            public static Q Yaw(double radians) => new Q(0, Math.Sin(radians / 2), 0, Math.Cos(radians / 2));
-
-            public Q Conjugate => new Q(-X, -Y, -Z, W);
-
-            public double Length => Math.Sqrt(X * X + Y * Y + Z * Z + W * W);
-
-            public Q Normalized()
-            {
-                double n = Length;
-                if (!(n > 0)) return Identity;
-                var q = new Q(X / n, Y / n, Z / n, W / n);
-                return q.W < 0 ? new Q(-q.X, -q.Y, -q.Z, -q.W) : q;
-            }
-
-            public static Q operator *(Q a, Q b) => new Q(
-                a.W * b.X + a.X * b.W + a.Y * b.Z - a.Z * b.Y,
-                a.W * b.Y - a.X * b.Z + a.Y * b.W + a.Z * b.X,
-                a.W * b.Z + a.X * b.Y - a.Y * b.X + a.Z * b.W,
-                a.W * b.W - a.X * b.X - a.Y * b.Y - a.Z * b.Z);
-
-            // Element (row, column) of the rotation matrix (v' = M v), as System.Numerics rotates.
-            public double Element(int row, int column)
-            {
-                switch (row * 3 + column)
-                {
-                    case 0: return 1 - 2 * (Y * Y + Z * Z);
-                    case 1: return 2 * (X * Y - Z * W);
-                    case 2: return 2 * (X * Z + Y * W);
-                    case 3: return 2 * (X * Y + Z * W);
-                    case 4: return 1 - 2 * (X * X + Z * Z);
-                    case 5: return 2 * (Y * Z - X * W);
-                    case 6: return 2 * (X * Z - Y * W);
-                    case 7: return 2 * (Y * Z + X * W);
-                    default: return 1 - 2 * (X * X + Y * Y);
-                }
-            }
-
-            public V Rotate(V v) => new V(
-                Element(0, 0) * v.X + Element(0, 1) * v.Y + Element(0, 2) * v.Z,
-                Element(1, 0) * v.X + Element(1, 1) * v.Y + Element(1, 2) * v.Z,
-                Element(2, 0) * v.X + Element(2, 1) * v.Y + Element(2, 2) * v.Z);
-
-            public Quaternion ToQuaternion() => new Quaternion((float)X, (float)Y, (float)Z, (float)W);
-        }
+        static V Rotate(QuaternionD q, V v) => new V(
+            q.Element(0, 0) * v.X + q.Element(0, 1) * v.Y + q.Element(0, 2) * v.Z,
+            q.Element(1, 0) * v.X + q.Element(1, 1) * v.Y + q.Element(1, 2) * v.Z,
+            q.Element(2, 0) * v.X + q.Element(2, 1) * v.Y + q.Element(2, 2) * v.Z);
     }
 }

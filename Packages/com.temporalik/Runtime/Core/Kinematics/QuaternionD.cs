@@ -34,6 +34,15 @@ namespace TemporalIK.Core.Kinematics
             a.W * b.Z + a.X * b.Y - a.Y * b.X + a.Z * b.W,
             a.W * b.W - a.X * b.X - a.Y * b.Y - a.Z * b.Z);
 
+        /// <summary>The inverse of a unit quaternion.</summary>
+        public QuaternionD Conjugate => new QuaternionD(-X, -Y, -Z, W);
+
+        /// <summary>The quaternion's norm.</summary>
+        public double Length => Math.Sqrt(X * X + Y * Y + Z * Z + W * W);
+
+        /// <summary>The same rotation with W not negative (q and -q are one rotation).</summary>
+        public QuaternionD WithPositiveW() => W < 0 ? new QuaternionD(-X, -Y, -Z, -W) : this;
+
         public QuaternionD Normalized()
         {
             double n = Math.Sqrt(X * X + Y * Y + Z * Z + W * W);
