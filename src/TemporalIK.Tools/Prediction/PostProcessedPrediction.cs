@@ -85,7 +85,7 @@ namespace TemporalIK.Tools.Prediction
             if (!(maxInterpolationGap > 0))
                 throw new ArgumentOutOfRangeException(nameof(maxInterpolationGap), maxInterpolationGap,
                     "must be positive");
-            CheckTimes(samples);
+            PosePredictor.CheckTimes(samples);
             var processor = new PoseProcessor(settings);
 
             double start = samples[0].Time, end = samples[samples.Count - 1].Time, period = predictor.TickPeriod;
@@ -98,31 +98,20 @@ namespace TemporalIK.Tools.Prediction
             int ticks = (int)tickCount;
 
             predictor.Reset();
-            // A guard beside the predictor's, fed the same frames, gives the joint poses the network was fed (the
-            // predictor keeps them to itself): the poses the Unity driver pins to.
-            var guard = new TrackerInputGuard(predictor.BodySize);
-            var calibration = predictor.Calibration;
+            // The predictor's own offline repairs (RecordingCursor: guard, calibration, interpolation at each tick):
+            // the joint poses it steps on are those the Unity driver pins to.
+            var cursor = new RecordingCursor(new TrackerInputGuard(predictor.BodySize), predictor.Calibration, samples,
+                maxInterpolationGap);
             var skeleton = predictor.Skeleton;
             var pose = new CanonicalPose(skeleton);
             var offsets = skeleton.RestOffsets;
             var positions = new Vector3[ticks * joints];
             var rotations = new Quaternion[ticks * joints];
             int reportEvery = Math.Max(1, (int)Math.Round(predictor.FrameRate));
-
-            int b = 0, last = samples.Count - 1;
             for (int k = 0; k < ticks; k++)
             {
-                double time = start + k * period;
-                // b: the first sample at or after the tick (the last sample at the end), the latest of its time.
-                while (b < last && samples[b].Time < time) b++;
-                while (b < last && samples[b + 1].Time == samples[b].Time) b++;
-                DevicesAt(samples, b, time, maxInterpolationGap, out var devices);
-
-                predictor.Step(devices);
-                guard.Apply(devices, out var clean, out _);
-                var fed = clean;
-                if (calibration != null) calibration.Apply(clean, out fed);
-
+                cursor.At(start + k * period, out var fed, out var tracking);
+                predictor.StepPrepared(fed, tracking);
                 var predicted = predictor.Pose;
                 pose.RootPosition = predicted.RootPosition;
                 Array.Copy(predicted.LocalRotations, pose.LocalRotations, joints);
@@ -137,59 +126,6 @@ namespace TemporalIK.Tools.Prediction
                     progress.Report(new PredictionProgress(k + 1, ticks));
             }
             return new SkeletalMotion(skeleton, predictor.FrameRate, ticks, positions, rotations);
-        }
-
-        // The devices at a tick: sample b when the tick is at or past it, else interpolated from the sample before it
-        // (the latest of its time), or held at that one across a gap too long to interpolate.
-        static void DevicesAt(IReadOnlyList<TrackerFrame> samples, int b, double time, double maxGap,
-            out TrackerFrame frame)
-        {
-            var after = samples[b];
-            int a = b - 1;
-            while (a >= 0 && samples[a].Time == after.Time) a--;
-            if (a < 0 || time >= after.Time)
-            {
-                frame = after;
-            }
-            else
-            {
-                var before = samples[a];
-                double gap = after.Time - before.Time;
-                if (gap > maxGap)
-                {
-                    frame = before;
-                }
-                else
-                {
-                    float t = (float)((time - before.Time) / gap);
-                    frame.Head = Interpolate(before.Head, after.Head, t);
-                    frame.LeftHand = Interpolate(before.LeftHand, after.LeftHand, t);
-                    frame.RightHand = Interpolate(before.RightHand, after.RightHand, t);
-                }
-            }
-            frame.Time = time;
-        }
-
-        static TrackerPose Interpolate(in TrackerPose a, in TrackerPose b, float t) => new TrackerPose(
-            Vector3.Lerp(a.Position, b.Position, t),
-            Quaternion.Normalize(Quaternion.Slerp(a.Rotation, b.Rotation, t)), // Slerp takes the shorter arc
-            a.IsTracked && b.IsTracked);
-
-        static void CheckTimes(IReadOnlyList<TrackerFrame> samples)
-        {
-            double previous = double.NegativeInfinity;
-            for (int i = 0; i < samples.Count; i++)
-            {
-                double t = samples[i].Time;
-                if (!double.IsFinite(t))
-                    throw new ArgumentException(
-                        $"sample {i} has time {t}; every sample needs a finite time in seconds", nameof(samples));
-                if (t < previous)
-                    throw new ArgumentException(
-                        $"sample {i} at {t:0.######} s comes before sample {i - 1} at {previous:0.######} s; " +
-                        "times must not go backwards (sort the samples or fix the recording's clock)", nameof(samples));
-                previous = t;
-            }
         }
     }
 }

@@ -124,7 +124,8 @@ namespace TemporalIK.Inference
             return new SkeletalMotion(m_Skeleton, FrameRate, ticks, positions, rotations);
         }
 
-        static void CheckTimes(IReadOnlyList<TrackerFrame> samples)
+        // Refuses a recording whose times are not finite or go backwards, naming the sample.
+        internal static void CheckTimes(IReadOnlyList<TrackerFrame> samples)
         {
             double previous = double.NegativeInfinity;
             for (int i = 0; i < samples.Count; i++)
