@@ -74,8 +74,8 @@ namespace TemporalIK.Tools.Datasets
         public (float Min, float Max)? HipHeightRange { get; set; }
 
         /// <summary>
-        /// Probability that a sequence's inputs leave the arm span unknown (0), as for a wearer without a T-pose, so the
-        /// network learns to do without it.
+        /// Probability that a sequence's inputs leave the arm span unknown (0), as for a wearer without a T-pose, so
+        /// the network learns to do without it.
         /// </summary>
         public float UnknownArmSpan { get; set; }
 

@@ -94,7 +94,8 @@ namespace TemporalIK.Core.Calibration
                 fits[d] = new DeviceOffsetFit((TrackerDevice)d, offset, n, rejected[d], rmsP, maxP, rmsR / k_Degree,
                     maxR / k_Degree);
             }
-            return new DeviceOffsetSolution(fits, QuaternionD.AboutAxis(1, yaw).ToQuaternion(), translation.ToVector3(), !SameSpace);
+            return new DeviceOffsetSolution(fits, QuaternionD.AboutAxis(1, yaw).ToQuaternion(), translation.ToVector3(),
+                !SameSpace);
         }
 
         // ---- rotation
@@ -283,7 +284,8 @@ namespace TemporalIK.Core.Calibration
 
         // ---- residuals ---------------------------------------------------------------------------------------------
 
-        void Errors(in Sample s, QuaternionD space, QuaternionD rotation, V position, V translation, out double distance,
+        void Errors(in Sample s, QuaternionD space, QuaternionD rotation, V position, V translation,
+            out double distance,
             out double angle)
         {
             var predicted = Rotate(space, s.JointPosition + Rotate(s.JointRotation, position)) + translation;
