@@ -44,6 +44,13 @@ namespace TemporalIK.Cli.Commands
                 Description = "Folder for eval.md, eval.json and eval-joints.png.",
             };
             var json = new Option<bool>("--json") { Description = "Print the results as JSON instead of tables." };
+            var body = new Option<EvaluationBody>("--body")
+            {
+                Description = "What models are told of each performer's proportions: TPose (the arm span a T-pose " +
+                    "measures, the default), Full (the hip height too, as if the wearer stated it), None, or TypicalHips (the " +
+                    "arm span and the model's typical hip height)",
+                DefaultValueFactory = _ => EvaluationBody.TPose,
+            };
             var skeleton = new Option<EvaluationSkeleton>("--skeleton")
             {
                 Description = "Score poses on the performer's own skeleton (default) or on each estimator's skeleton " +
@@ -66,7 +73,7 @@ namespace TemporalIK.Cli.Commands
             var command = new Command("eval",
                 "Evaluate a model (and baselines) on folders of mocap, stepping tick by tick as at run time.")
             {
-                model, data, compare, meanPose, noBaselines, output, json, skeleton, post, postSet,
+                model, data, compare, meanPose, noBaselines, output, json, skeleton, body, post, postSet,
             };
             command.SetAction(parse =>
             {
@@ -105,7 +112,7 @@ namespace TemporalIK.Cli.Commands
                     }
                     var folders = parse.GetValue(data).Select(d => d.FullName).ToList();
                     var results = Run(metadata.FrameRate, folders, estimators, parse.GetValue(json),
-                        parse.GetValue(skeleton));
+                        parse.GetValue(skeleton), parse.GetValue(body));
                     var scoredOn = parse.GetValue(skeleton) == EvaluationSkeleton.Performer
                         ? "performer's skeleton" : "estimators' skeletons";
                     var title = $"Evaluation of {parse.GetValue(model).Name} (scored on the {scoredOn})";
@@ -137,9 +144,9 @@ namespace TemporalIK.Cli.Commands
 
         public static EvaluationResults Run(double frameRate, IReadOnlyList<string> folders,
             IReadOnlyList<IPoseEstimator> estimators, bool quiet,
-            EvaluationSkeleton skeleton = EvaluationSkeleton.Performer)
+            EvaluationSkeleton skeleton = EvaluationSkeleton.Performer, EvaluationBody body = EvaluationBody.TPose)
         {
-            var runner = new EvaluationRunner(frameRate) { Skeleton = skeleton };
+            var runner = new EvaluationRunner(frameRate) { Skeleton = skeleton, Body = body };
             if (quiet || Console.IsOutputRedirected) return runner.Run(folders, estimators);
             EvaluationResults results = null;
             AnsiConsole.Progress()

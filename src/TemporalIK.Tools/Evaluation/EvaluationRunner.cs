@@ -41,6 +41,9 @@ namespace TemporalIK.Tools.Evaluation
         /// </summary>
         public EvaluationSkeleton Skeleton { get; set; } = EvaluationSkeleton.Performer;
 
+        /// <summary>What estimators are told of each performer's proportions (default: what a T-pose measures).</summary>
+        public EvaluationBody Body { get; set; } = EvaluationBody.TPose;
+
         /// <summary>
         /// Evaluates every estimator on every BVH file of <paramref name="folders"/> (not searched recursively), in
         /// file-name order; each estimator is reset before each motion.
@@ -84,7 +87,9 @@ namespace TemporalIK.Tools.Evaluation
                     $"joint); expected {BodySize.MinMetres} to {BodySize.MaxMetres} m");
             var labels = new float[truth.FrameCount * FootContactLabels.JointCount];
             FootContactLabels.Label(truth, bodySize, FootContactLabelSettings.Default, labels);
-            float armSpan = BodyProportions.FromRestPose(truth.Skeleton).ArmSpan;
+            var own = BodyProportions.FromRestPose(truth.Skeleton);
+            var told = Body == EvaluationBody.Full ? own
+                : Body == EvaluationBody.None ? BodyProportions.Unknown : new BodyProportions(own.ArmSpan, 0);
             var recording = m_Synthesizer.Synthesize(truth);
             var truthPose = new CanonicalPose(truth.Skeleton);
             var reposed = new CanonicalPose(truth.Skeleton);
@@ -95,7 +100,7 @@ namespace TemporalIK.Tools.Evaluation
             {
                 var estimator = estimators[e];
                 estimator.BodySize = bodySize;
-                if (estimator is IProportionsAware body) body.SetArmSpan(armSpan);
+                if (estimator is IProportionsAware body) body.SetProportions(told, Body == EvaluationBody.TypicalHips);
                 if (estimator is IScoringSkeletonAware aware)
                     aware.SetScoringSkeleton(Skeleton == EvaluationSkeleton.Performer ? truth.Skeleton : null);
                 estimator.Reset();

@@ -32,8 +32,9 @@ namespace TemporalIK.Tools.Evaluation
         public FootContacts Contacts => m_Predictor.Contacts;
 
         /// <inheritdoc/>
-        public void SetArmSpan(float headHeights) =>
-            m_Predictor.Proportions = new BodyProportions(headHeights, 0);
+        public void SetProportions(BodyProportions proportions, bool typicalHips = false) =>
+            m_Predictor.Proportions = typicalHips && !proportions.KnowsHipHeight
+                ? proportions.WithHipHeight(m_Predictor.Metadata.ReferenceProportions.HipHeight) : proportions;
 
         /// <inheritdoc/>
         public CanonicalPose Pose => m_Predictor.Pose;

@@ -37,8 +37,9 @@ namespace TemporalIK.Tools.Evaluation
         public float BodySize { set => m_Predictor.BodySize = value; }
 
         /// <inheritdoc/>
-        public void SetArmSpan(float headHeights) =>
-            m_Predictor.Proportions = new BodyProportions(headHeights, 0);
+        public void SetProportions(BodyProportions proportions, bool typicalHips = false) =>
+            m_Predictor.Proportions = typicalHips && !proportions.KnowsHipHeight
+                ? proportions.WithHipHeight(m_Predictor.Metadata.ReferenceProportions.HipHeight) : proportions;
 
         /// <inheritdoc />
         public CanonicalPose Pose => m_Pose;

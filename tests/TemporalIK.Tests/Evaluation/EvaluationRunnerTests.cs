@@ -3,8 +3,10 @@ using System.Collections.Generic;
 using System.IO;
 using System.Linq;
 using NUnit.Framework;
+using TemporalIK.Core.Features;
 using TemporalIK.Core.Kinematics;
 using TemporalIK.Core.Retargeting;
+using TemporalIK.Core.Tracking;
 using TemporalIK.Tests.Fixtures;
 using TemporalIK.Tools.Evaluation;
 
@@ -23,6 +25,56 @@ namespace TemporalIK.Tests.Evaluation
             public List<T> Reports { get; } = new List<T>();
 
             public void Report(T value) => Reports.Add(value);
+        }
+
+        // The rest-pose baseline, remembering the proportions it was told.
+        sealed class ToldProportions : IPoseEstimator, IProportionsAware
+        {
+            readonly RestPoseBaseline m_Rest;
+
+            public ToldProportions(RestPoseBaseline rest) => m_Rest = rest;
+
+            public BodyProportions Told { get; private set; }
+
+            public bool TypicalHips { get; private set; }
+
+            public string Name => "told";
+
+            public float BodySize { set => m_Rest.BodySize = value; }
+
+            public CanonicalPose Pose => m_Rest.Pose;
+
+            public void Reset() => m_Rest.Reset();
+
+            public void Step(in TrackerFrame frame) => m_Rest.Step(frame);
+
+            public void SetProportions(BodyProportions proportions, bool typicalHips)
+            {
+                Told = proportions;
+                TypicalHips = typicalHips;
+            }
+
+            public void Dispose() => m_Rest.Dispose();
+        }
+
+        [TestCase(EvaluationBody.TPose, true, false, false)]
+        [TestCase(EvaluationBody.Full, true, true, false)]
+        [TestCase(EvaluationBody.None, false, false, false)]
+        [TestCase(EvaluationBody.TypicalHips, true, false, true)]
+        public void EstimatorsAreToldWhatACalibrationWouldTellOfEachPerformer(EvaluationBody body, bool arm, bool hips,
+            bool typical)
+        {
+            using var model = new ModelEstimator("model", ModelFixtures.PathOf(ModelFixtures.HeadAligned));
+            var metadata = model.Predictor.Metadata;
+            using var told = new ToldProportions(new RestPoseBaseline(metadata.ReferenceSkeleton,
+                metadata.ReferenceBodySize));
+            var runner = new EvaluationRunner(metadata.FrameRate) { Body = body };
+            runner.Run(new[] { Samples }, new IPoseEstimator[] { told });
+            var clip = Directory.GetFiles(Samples, "*.bvh").Single();
+            var own = BodyProportions.FromRestPose(CanonicalMotionLoader.Load(clip).Skeleton);
+            Assert.That(told.Told.ArmSpan, Is.EqualTo(arm ? own.ArmSpan : 0f));
+            Assert.That(told.Told.HipHeight, Is.EqualTo(hips ? own.HipHeight : 0f));
+            Assert.That(told.TypicalHips, Is.EqualTo(typical));
         }
 
         [Test]
