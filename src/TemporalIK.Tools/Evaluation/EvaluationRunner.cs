@@ -41,7 +41,9 @@ namespace TemporalIK.Tools.Evaluation
         /// </summary>
         public EvaluationSkeleton Skeleton { get; set; } = EvaluationSkeleton.Performer;
 
-        /// <summary>What estimators are told of each performer's proportions (default: what a T-pose measures).</summary>
+        /// <summary>
+        /// What estimators are told of each performer's proportions (default: what a T-pose measures).
+        /// </summary>
         public EvaluationBody Body { get; set; } = EvaluationBody.TPose;
 
         /// <summary>
