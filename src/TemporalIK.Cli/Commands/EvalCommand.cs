@@ -47,8 +47,7 @@ namespace TemporalIK.Cli.Commands
             var body = new Option<EvaluationBody>("--body")
             {
                 Description = "What models are told of each performer's proportions: TPose (the arm span a T-pose " +
-                    "measures, the default), Full (the hip height too, as if the wearer stated it), None, or " +
-                    "TypicalHips (the arm span and the model's typical hip height)",
+                    "measures, the default), Full (the hip height too, as if the wearer stated it) or None",
                 DefaultValueFactory = _ => EvaluationBody.TPose,
             };
             var skeleton = new Option<EvaluationSkeleton>("--skeleton")

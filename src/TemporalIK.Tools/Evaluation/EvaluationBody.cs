@@ -14,8 +14,5 @@ namespace TemporalIK.Tools.Evaluation
 
         /// <summary>Neither (no T-pose taken).</summary>
         None,
-
-        /// <summary>The arm span, and the model's typical hip height in place of the unknown one.</summary>
-        TypicalHips,
     }
 }

@@ -102,7 +102,7 @@ namespace TemporalIK.Tools.Evaluation
             {
                 var estimator = estimators[e];
                 estimator.BodySize = bodySize;
-                if (estimator is IProportionsAware body) body.SetProportions(told, Body == EvaluationBody.TypicalHips);
+                if (estimator is IProportionsAware body) body.SetProportions(told);
                 if (estimator is IScoringSkeletonAware aware)
                     aware.SetScoringSkeleton(Skeleton == EvaluationSkeleton.Performer ? truth.Skeleton : null);
                 estimator.Reset();

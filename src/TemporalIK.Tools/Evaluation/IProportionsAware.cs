@@ -8,10 +8,7 @@ namespace TemporalIK.Tools.Evaluation
     /// </summary>
     public interface IProportionsAware
     {
-        /// <summary>
-        /// The proportions a calibration tells (0 where it does not know one); with <paramref name="typicalHips"/> the
-        /// model's own typical hip height stands in for an unknown one.
-        /// </summary>
-        void SetProportions(BodyProportions proportions, bool typicalHips = false);
+        /// <summary>The proportions a calibration tells (0 where it does not know one).</summary>
+        void SetProportions(BodyProportions proportions);
     }
 }

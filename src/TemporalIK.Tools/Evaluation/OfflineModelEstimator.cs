@@ -37,9 +37,7 @@ namespace TemporalIK.Tools.Evaluation
         public float BodySize { set => m_Predictor.BodySize = value; }
 
         /// <inheritdoc/>
-        public void SetProportions(BodyProportions proportions, bool typicalHips = false) =>
-            m_Predictor.Proportions = typicalHips && !proportions.KnowsHipHeight
-                ? proportions.WithHipHeight(m_Predictor.Metadata.ReferenceProportions.HipHeight) : proportions;
+        public void SetProportions(BodyProportions proportions) => m_Predictor.Proportions = proportions;
 
         /// <inheritdoc />
         public CanonicalPose Pose => m_Pose;

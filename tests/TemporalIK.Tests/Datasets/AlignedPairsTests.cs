@@ -118,10 +118,10 @@ namespace TemporalIK.Tests.Datasets
             var fk = Read("fk", "x.npy");
             Assert.That(CanonicalTestMotion.MaxDifference(DeviceColumns(pair), DeviceColumns(fk)),
                 Is.LessThan(1e-4f), "devices with their offsets taken off are the joints");
-            // The calibration measured no arm span and no hip height: the network is told they are unknown, as at
-            // run time, while the FK build tells it the take's own.
-            Assert.That(pair[35], Is.EqualTo(0f));
-            Assert.That(pair[36], Is.EqualTo(0f));
+            // The calibration measured no arm span and no hip height: the network is fed the typical body's, as at run
+            // time, while the FK build tells it the take's own.
+            Assert.That(pair[35], Is.EqualTo(HeadAlignedFeatureSet.TypicalProportions.ArmSpan));
+            Assert.That(pair[36], Is.EqualTo(HeadAlignedFeatureSet.TypicalProportions.HipHeight));
             Assert.That(fk[35], Is.GreaterThan(0.5f));
         }
 

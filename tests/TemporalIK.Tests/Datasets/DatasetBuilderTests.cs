@@ -346,8 +346,9 @@ namespace TemporalIK.Tests.Datasets
                 int start = (int)s["start"].AsDouble();
                 float arm = (float)s["given"][0].AsDouble(), hips = (float)s["given"][1].AsDouble();
                 Assert.That(hips, Is.EqualTo(0f), "every hip height left unknown");
-                Assert.That(x[start * 37 + 36], Is.EqualTo(0f));
-                Assert.That(x[start * 37 + 35], Is.EqualTo(arm));
+                var typical = HeadAlignedFeatureSet.TypicalProportions;
+                Assert.That(x[start * 37 + 36], Is.EqualTo(typical.HipHeight), "fed as the typical body's");
+                Assert.That(x[start * 37 + 35], Is.EqualTo(arm == 0 ? typical.ArmSpan : arm));
                 if (arm == 0) armUnknown++;
                 else Assert.That(arm, Is.EqualTo((float)s["armSpan"].AsDouble()).Within(1e-6f), "or the body's own");
             }

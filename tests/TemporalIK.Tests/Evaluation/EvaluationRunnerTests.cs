@@ -36,8 +36,6 @@ namespace TemporalIK.Tests.Evaluation
 
             public BodyProportions Told { get; private set; }
 
-            public bool TypicalHips { get; private set; }
-
             public string Name => "told";
 
             public float BodySize { set => m_Rest.BodySize = value; }
@@ -48,21 +46,15 @@ namespace TemporalIK.Tests.Evaluation
 
             public void Step(in TrackerFrame frame) => m_Rest.Step(frame);
 
-            public void SetProportions(BodyProportions proportions, bool typicalHips)
-            {
-                Told = proportions;
-                TypicalHips = typicalHips;
-            }
+            public void SetProportions(BodyProportions proportions) => Told = proportions;
 
             public void Dispose() => m_Rest.Dispose();
         }
 
-        [TestCase(EvaluationBody.TPose, true, false, false)]
-        [TestCase(EvaluationBody.Full, true, true, false)]
-        [TestCase(EvaluationBody.None, false, false, false)]
-        [TestCase(EvaluationBody.TypicalHips, true, false, true)]
-        public void EstimatorsAreToldWhatACalibrationWouldTellOfEachPerformer(EvaluationBody body, bool arm, bool hips,
-            bool typical)
+        [TestCase(EvaluationBody.TPose, true, false)]
+        [TestCase(EvaluationBody.Full, true, true)]
+        [TestCase(EvaluationBody.None, false, false)]
+        public void EstimatorsAreToldWhatACalibrationWouldTellOfEachPerformer(EvaluationBody body, bool arm, bool hips)
         {
             using var model = new ModelEstimator("model", ModelFixtures.PathOf(ModelFixtures.HeadAligned));
             var metadata = model.Predictor.Metadata;
@@ -74,7 +66,6 @@ namespace TemporalIK.Tests.Evaluation
             var own = BodyProportions.FromRestPose(CanonicalMotionLoader.Load(clip).Skeleton);
             Assert.That(told.Told.ArmSpan, Is.EqualTo(arm ? own.ArmSpan : 0f));
             Assert.That(told.Told.HipHeight, Is.EqualTo(hips ? own.HipHeight : 0f));
-            Assert.That(told.TypicalHips, Is.EqualTo(typical));
         }
 
         [Test]

@@ -13,7 +13,8 @@ namespace TemporalIK.Core.Features
     /// invariant by construction to where the wearer stands and faces, and to their size.
     /// <para>Inputs (37): head height (1), head rotation (6), head velocity (3); per hand position (3),
     /// rotation (6), velocity (3); the heading's yaw rate in rad/s (1); the body's proportions, arm span and hip
-    /// height in head heights, each 0 where not known (2, see <see cref="BodyProportions"/>).</para>
+    /// height in head heights, the typical body's (<see cref="TypicalProportions"/>) where not known (2, see
+    /// <see cref="BodyProportions"/>).</para>
     /// <para>Outputs (133): hips position (3), then the global rotation of each of the 21 canonical joints (6
     /// each), then a contact logit for each foot joint (4: left ankle and toe, right ankle and toe; see
     /// <see cref="FootContacts"/>).</para>
@@ -185,8 +186,10 @@ namespace TemporalIK.Core.Features
             input[34] = moving ? (float)(Heading.WrapAngle(heading.Yaw - m_PreviousYaw) / dt) : 0;
             if (m_Version >= 2)
             {
-                input[35] = m_Proportions.ArmSpan;
-                input[36] = m_Proportions.HipHeight;
+                // An unknown proportion is fed as the typical training body's: measured on people no training folder
+                // holds, that beat a network trained to be told "unknown" (model card, 0.6.0).
+                input[35] = m_Proportions.KnowsArmSpan ? m_Proportions.ArmSpan : TypicalProportions.ArmSpan;
+                input[36] = m_Proportions.KnowsHipHeight ? m_Proportions.HipHeight : TypicalProportions.HipHeight;
             }
 
             m_Heading = heading;
