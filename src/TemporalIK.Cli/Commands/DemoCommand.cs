@@ -49,16 +49,21 @@ namespace TemporalIK.Cli.Commands
                 // 1. Predict from the recording, exactly as `temporalik predict` does.
                 var recording = TrackerRecording.Read(recordingPath);
                 var predictedPath = Path.Combine(outDir, "predicted.bvh");
-                // A T-pose calibration would measure the wearer's standing head height; here the clip's rest pose gives
-                // it.
-                float bodySize = BodySize.FromRestPose(CanonicalMotionLoader.Load(clip).Skeleton);
+                // The wearer's measurements, as a T-pose calibration and a stated hip height give them (the Calibration
+                // Profile's fields): here the clip's rest pose gives them. CMU's converted bodies carry their hips high
+                // (0.69 of the head height, against a typical 0.60), so the hip height matters here.
+                var restSkeleton = CanonicalMotionLoader.Load(clip).Skeleton;
+                float bodySize = BodySize.FromRestPose(restSkeleton);
+                var proportions = BodyProportions.FromRestPose(restSkeleton);
                 using (var predictor = PosePredictor.Load(modelPath))
                 {
                     predictor.BodySize = bodySize;
+                    predictor.Proportions = proportions;
                     var motion = predictor.PredictRecording(recording);
                     PredictCommand.Write(motion, predictedPath);
                     var what = $"{motion.FrameCount} frames ({motion.Duration:F1} s) at {motion.FrameRate:F0} Hz " +
-                        $"for a body size (standing head height) of {bodySize:F2} m";
+                        $"for a body size (standing head height) of {bodySize:F2} m, arm span " +
+                        $"{proportions.ArmSpan * bodySize:F2} m, hip height {proportions.HipHeight * bodySize:F2} m";
                     AnsiConsole.MarkupLineInterpolated($"predicted {what}");
                 }
 
@@ -75,7 +80,7 @@ namespace TemporalIK.Cli.Commands
                 using var evaluated = new ModelEstimator("model", modelPath);
                 using var rest = new RestPoseBaseline(evaluated.Predictor.Metadata.ReferenceSkeleton,
                     evaluated.Predictor.Metadata.ReferenceBodySize);
-                var results = new EvaluationRunner(evaluated.Predictor.FrameRate)
+                var results = new EvaluationRunner(evaluated.Predictor.FrameRate) { Body = EvaluationBody.Full }
                     .Run(new[] { samples }, new IPoseEstimator[] { evaluated, rest });
                 var title = $"Demo: {Path.GetFileName(clip)}";
                 EvaluationReport.WriteAll(results, outDir, title);
