@@ -2,6 +2,7 @@ using System;
 using System.Collections.Generic;
 using System.IO;
 using System.Linq;
+using TemporalIK.Core.Kinematics;
 using TemporalIK.Core.Tracking;
 
 namespace TemporalIK.Tools.Alignment
@@ -505,43 +506,13 @@ namespace TemporalIK.Tools.Alignment
                     { m_S02, m_S12, m_S22 + ridge, m_S23 },
                     { m_S03, m_S13, m_S23, m_S33 + ridge },
                 };
-                var beta = Solve4(a, new[] { m_W0, m_W1, m_W2, m_W3 });
+                // A singular system (a flat track) explains nothing: beta 0.
+                var beta = LinearSystem.TrySolve(a, new[] { m_W0, m_W1, m_W2, m_W3 }, 0, out var x) ? x : new double[4];
                 double explained = beta[0] * m_W0 + beta[1] * m_W1 + beta[2] * m_W2 + beta[3] * m_W3;
                 double rss = Math.Max(0, m_WW - explained);
                 rms = Math.Sqrt(rss / n);
                 return 1 - rss / tss;
             }
-        }
-
-        static double[] Solve4(double[,] a, double[] b)
-        {
-            const int n = 4;
-            for (int c = 0; c < n; c++)
-            {
-                int p = c;
-                for (int r = c + 1; r < n; r++)
-                    if (Math.Abs(a[r, c]) > Math.Abs(a[p, c])) p = r;
-                if (p != c)
-                {
-                    for (int k = 0; k < n; k++) (a[c, k], a[p, k]) = (a[p, k], a[c, k]);
-                    (b[c], b[p]) = (b[p], b[c]);
-                }
-                if (a[c, c] == 0) return new double[n];
-                for (int r = c + 1; r < n; r++)
-                {
-                    double f = a[r, c] / a[c, c];
-                    for (int k = c; k < n; k++) a[r, k] -= f * a[c, k];
-                    b[r] -= f * b[c];
-                }
-            }
-            var x = new double[n];
-            for (int r = n - 1; r >= 0; r--)
-            {
-                double sum = b[r];
-                for (int k = r + 1; k < n; k++) sum -= a[r, k] * x[k];
-                x[r] = sum / a[r, r];
-            }
-            return x;
         }
 
         static double Pearson(UniformTrack x, UniformTrack y, int a, int b, int shift, int minCount, double flat)

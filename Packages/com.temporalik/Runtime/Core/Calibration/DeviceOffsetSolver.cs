@@ -230,7 +230,10 @@ namespace TemporalIK.Core.Calibration
             for (int d = 0; d < 3; d++)
                 if (Used(used[d]) == 0)
                     for (int k = 0; k < 3; k++) normal[shift + 3 * d + k, shift + 3 * d + k] = 1;
-            var u = SolveLinear(normal, rhs);
+            if (!LinearSystem.TrySolve(normal, rhs, 1e-9, out var u))
+                throw new CalibrationException(
+                    "the motion cannot tell the device offsets from the move between the mocap space and the " +
+                    "tracking space (the devices hardly turn); record more turning, or take the two spaces as one");
             translation = SameSpace ? new V(0, 0, 0) : new V(u[0], 0, u[1]);
             for (int d = 0; d < 3; d++)
                 positions[d] = new V(u[shift + 3 * d], u[shift + 3 * d + 1], u[shift + 3 * d + 2]);
@@ -242,44 +245,6 @@ namespace TemporalIK.Core.Calibration
             foreach (bool u in used)
                 if (u) n++;
             return n;
-        }
-
-        static double[] SolveLinear(double[,] a, double[] b)
-        {
-            int n = b.Length;
-            double scale = 0;
-            for (int i = 0; i < n; i++) scale = Math.Max(scale, Math.Abs(a[i, i]));
-            for (int col = 0; col < n; col++)
-            {
-                int pivot = col;
-                for (int r = col + 1; r < n; r++)
-                    if (Math.Abs(a[r, col]) > Math.Abs(a[pivot, col])) pivot = r;
-                if (!(Math.Abs(a[pivot, col]) > 1e-9 * scale))
-                    throw new CalibrationException(
-                        "the motion cannot tell the device offsets from the move between the mocap space and the " +
-                        "tracking space (the devices hardly turn); record more turning, or take the two spaces as " +
-                        "one");
-                if (pivot != col)
-                {
-                    for (int c = 0; c < n; c++) (a[col, c], a[pivot, c]) = (a[pivot, c], a[col, c]);
-                    (b[col], b[pivot]) = (b[pivot], b[col]);
-                }
-                for (int r = col + 1; r < n; r++)
-                {
-                    double f = a[r, col] / a[col, col];
-                    if (f == 0) continue;
-                    for (int c = col; c < n; c++) a[r, c] -= f * a[col, c];
-                    b[r] -= f * b[col];
-                }
-            }
-            var x = new double[n];
-            for (int r = n - 1; r >= 0; r--)
-            {
-                double sum = b[r];
-                for (int c = r + 1; c < n; c++) sum -= a[r, c] * x[c];
-                x[r] = sum / a[r, r];
-            }
-            return x;
         }
 
         // ---- residuals ---------------------------------------------------------------------------------------------
