@@ -109,10 +109,7 @@ namespace TemporalIK.Core.PostProcessing
             }
 
             // Ease the lock's weight in or out, and settle the lock onto the floor.
-            float seconds = state.InContact ? s.TouchDownSeconds : s.ReleaseSeconds;
-            float ramp = seconds > 0 && dt > 0 ? dt / seconds : 1;
-            state.Ramp = state.InContact ? Math.Min(1, state.Ramp + ramp) : Math.Max(0, state.Ramp - ramp);
-            state.Weight = state.Ramp * state.Ramp * (3 - 2 * state.Ramp);
+            Ease(ref state, s, dt);
             if (state.InContact && dt > 0)
                 state.Lock.Y += LowPass.Alpha(1 / Math.Max(1e-3f, s.ReleaseSeconds), dt)
                     * (Math.Max(standing, Math.Min(state.Lock.Y, ankle.Y)) - state.Lock.Y);
@@ -233,10 +230,7 @@ namespace TemporalIK.Core.PostProcessing
                 state.OnToe = onToe;
             }
 
-            float seconds = state.InContact ? s.TouchDownSeconds : s.ReleaseSeconds;
-            float ramp = seconds > 0 && dt > 0 ? dt / seconds : 1;
-            state.Ramp = state.InContact ? Math.Min(1, state.Ramp + ramp) : Math.Max(0, state.Ramp - ramp);
-            state.Weight = state.Ramp * state.Ramp * (3 - 2 * state.Ramp);
+            Ease(ref state, s, dt);
             if (state.InContact && dt > 0)
             {
                 state.HeldSeconds += dt;
@@ -283,6 +277,16 @@ namespace TemporalIK.Core.PostProcessing
             Quaternion.Normalize(Yaw(state.LockRotation) * Quaternion.Conjugate(Yaw(footRotation)) * footRotation);
 
         // Where the lock holds the ankle: its own lock, or below the locked toe for the foot's rotation.
+        // The lock's weight eases towards 1 while in contact (over TouchDownSeconds) and towards 0 after it (over
+        // ReleaseSeconds): a linear ramp under a smoothstep, so the foot's speed never jumps.
+        static void Ease(ref FootContact state, in PoseProcessorSettings s, float dt)
+        {
+            float seconds = state.InContact ? s.TouchDownSeconds : s.ReleaseSeconds;
+            float ramp = seconds > 0 && dt > 0 ? dt / seconds : 1;
+            state.Ramp = state.InContact ? Math.Min(1, state.Ramp + ramp) : Math.Max(0, state.Ramp - ramp);
+            state.Weight = state.Ramp * state.Ramp * (3 - 2 * state.Ramp);
+        }
+
         static Vector3 LockedAnkle(in FootContact state, Quaternion rotation, Vector3 toeOffset) =>
             state.OnToe ? state.ToeLock - Vector3.Transform(toeOffset, rotation) : state.Lock;
 
