@@ -712,16 +712,19 @@ namespace TemporalIK.Tools.Datasets
 
             var sources = JsonValue.NewArray();
             foreach (var r in used)
+            {
+                var body = BodyProportions.FromRestPose(r.Skeleton);
                 sources.Add(JsonValue.NewObject()
                     .Set("source", r.File.Name)
                     .Set("rig", r.Rig)
                     .Set("sourceFrameRate", r.SourceFrameRate)
                     .Set("sourceFrames", r.SourceFrames)
                     .Set("bodySize", BodySize.FromRestPose(r.Skeleton))
-                    .Set("armSpan", BodyProportions.FromRestPose(r.Skeleton).ArmSpan)
-                    .Set("hipHeight", BodyProportions.FromRestPose(r.Skeleton).HipHeight)
+                    .Set("armSpan", body.ArmSpan)
+                    .Set("hipHeight", body.HipHeight)
                     .Set("sequences", r.Sequences.Count)
                     .Set("frames", r.Rows));
+            }
 
             var list = JsonValue.NewArray();
             foreach (var s in sequences)

@@ -780,10 +780,8 @@ namespace TemporalIK.Inference
             m_Features.BodySize = value;
             m_Features.Proportions = proportions;
             m_Guard.BodySize = value;
-            bool reference = !Metadata.TakesProportions
-                || !(proportions.KnowsArmSpan || proportions.KnowsHipHeight);
             m_Skeleton = m_Crowd != null ? m_Crowd.SkeletonFor(value, proportions)
-                : value == Metadata.ReferenceBodySize && reference ? m_ReferenceSkeleton
+                : value == Metadata.ReferenceBodySize && !Metadata.ShapesSkeleton(proportions) ? m_ReferenceSkeleton
                 : Metadata.SkeletonFor(value, proportions);
             m_RestHeadFromHips = RestHeadFromHips(m_Skeleton);
             m_Decoded.Skeleton = m_Skeleton;

@@ -35,6 +35,7 @@ namespace TemporalIK.Inference
             FormatVersion = formatVersion;
             FrameRate = frameRate;
             Features = features;
+            TakesProportions = HasProportionInputs(features);
             FeatureName = featureName;
             InputSize = inputSize;
             OutputSize = outputSize;
@@ -77,26 +78,25 @@ namespace TemporalIK.Inference
         public float ReferenceBodySize { get; }
 
         /// <summary>
-        /// The reference skeleton's proportions (arm span and hip height in head heights): what a wearer who measured
-        /// neither is taken to have.
-        /// </summary>
-        public BodyProportions ReferenceProportions => BodyProportions.FromRestPose(ReferenceSkeleton);
-
-        /// <summary>
         /// Whether the network takes the wearer's proportions as inputs (layout fields of kind <c>proportion</c>);
         /// only then are poses put on a skeleton of the wearer's proportions, as the network was trained.
         /// </summary>
-        public bool TakesProportions
+        public bool TakesProportions { get; }
+
+        /// <summary>
+        /// Whether poses for a wearer of <paramref name="proportions"/> go on a skeleton reshaped to them: the network
+        /// takes proportions and at least one is known (otherwise the scaled reference serves).
+        /// </summary>
+        public bool ShapesSkeleton(BodyProportions proportions) => TakesProportions && !proportions.IsUnknown;
+
+        static bool HasProportionInputs(JsonValue features)
         {
-            get
-            {
-                var inputs = Features["input"];
-                for (int i = 0; i < inputs.Count; i++)
-                    if (inputs[i].TryGet("kind", out var kind) && kind.Kind == JsonKind.String
-                        && kind.AsString() == "proportion")
-                        return true;
-                return false;
-            }
+            var inputs = features["input"];
+            for (int i = 0; i < inputs.Count; i++)
+                if (inputs[i].TryGet("kind", out var kind) && kind.Kind == JsonKind.String
+                    && kind.AsString() == "proportion")
+                    return true;
+            return false;
         }
 
         /// <summary>
@@ -107,8 +107,7 @@ namespace TemporalIK.Inference
         public Skeleton SkeletonFor(float bodySize, BodyProportions proportions)
         {
             var scaled = Core.Features.ReferenceSkeleton.Scale(ReferenceSkeleton, bodySize);
-            return TakesProportions && (proportions.KnowsArmSpan || proportions.KnowsHipHeight)
-                ? proportions.Apply(scaled) : scaled;
+            return ShapesSkeleton(proportions) ? proportions.Apply(scaled) : scaled;
         }
 
         /// <summary>LSTM layers (<c>lstm.layers</c>, the graph's state tensors agree).</summary>

@@ -53,6 +53,9 @@ namespace TemporalIK.Core.Features
         /// <summary>Whether the hip height is known.</summary>
         public bool KnowsHipHeight => HipHeight > 0;
 
+        /// <summary>Whether neither proportion is known.</summary>
+        public bool IsUnknown => !KnowsArmSpan && !KnowsHipHeight;
+
         /// <summary>These proportions with another arm span (head heights; 0: unknown).</summary>
         public BodyProportions WithArmSpan(float armSpan) => new BodyProportions(armSpan, HipHeight);
 

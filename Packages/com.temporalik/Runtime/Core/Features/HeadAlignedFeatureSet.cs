@@ -83,7 +83,6 @@ namespace TemporalIK.Core.Features
 
         readonly int m_Version;
         readonly FeatureField[] m_Inputs, m_Outputs;
-        BodyProportions m_Proportions;
 
         readonly DeviceHold m_Hold = new DeviceHold();
         float m_BodySize = 1;
@@ -133,11 +132,7 @@ namespace TemporalIK.Core.Features
         public bool HasContacts => m_Version >= 2;
 
         /// <inheritdoc/>
-        public BodyProportions Proportions
-        {
-            get => m_Proportions;
-            set => m_Proportions = value;
-        }
+        public BodyProportions Proportions { get; set; }
 
         /// <inheritdoc/>
         public float BodySize
@@ -188,8 +183,9 @@ namespace TemporalIK.Core.Features
             {
                 // An unknown proportion is fed as the typical training body's: measured on people no training folder
                 // holds, that beat a network trained to be told "unknown" (model card, 0.6.0).
-                input[35] = m_Proportions.KnowsArmSpan ? m_Proportions.ArmSpan : TypicalProportions.ArmSpan;
-                input[36] = m_Proportions.KnowsHipHeight ? m_Proportions.HipHeight : TypicalProportions.HipHeight;
+                var body = Proportions;
+                input[35] = body.KnowsArmSpan ? body.ArmSpan : TypicalProportions.ArmSpan;
+                input[36] = body.KnowsHipHeight ? body.HipHeight : TypicalProportions.HipHeight;
             }
 
             m_Heading = heading;

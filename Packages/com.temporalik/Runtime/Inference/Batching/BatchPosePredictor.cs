@@ -330,9 +330,8 @@ namespace TemporalIK.Inference.Batching
         /// </summary>
         internal Skeleton SkeletonFor(float bodySize, BodyProportions proportions)
         {
-            if (!Metadata.TakesProportions) proportions = BodyProportions.Unknown;
-            if (bodySize == Metadata.ReferenceBodySize && !(proportions.KnowsArmSpan || proportions.KnowsHipHeight))
-                return m_ReferenceSkeleton;
+            if (!Metadata.ShapesSkeleton(proportions)) proportions = BodyProportions.Unknown;
+            if (bodySize == Metadata.ReferenceBodySize && proportions.IsUnknown) return m_ReferenceSkeleton;
             for (int i = 0; i < m_SkeletonCache.Length; i++)
                 if (m_SkeletonSizes[i] == bodySize && m_SkeletonProportions[i] == proportions
                     && m_SkeletonCache[i] != null)
