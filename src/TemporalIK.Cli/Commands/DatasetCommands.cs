@@ -25,12 +25,8 @@ namespace TemporalIK.Cli.Commands
 
         static (float, float) ParseRange(string option, string text, string example)
         {
-            var range = text.Split(':');
-            if (range.Length != 2
-                || !float.TryParse(range[0], NumberStyles.Float, CultureInfo.InvariantCulture, out float lo)
-                || !float.TryParse(range[1], NumberStyles.Float, CultureInfo.InvariantCulture, out float hi))
-                throw new ArgumentException($"{option} expects MIN:MAX, e.g. {example}, found '{text}'");
-            return (lo, hi);
+            var (lo, hi) = ColonPair.Parse(text, option, $"MIN:MAX, e.g. {example}");
+            return ((float)lo, (float)hi);
         }
 
         static Command CreateBuild()

@@ -100,7 +100,7 @@ namespace TemporalIK.Cli.Commands
                     Seed = parse.GetValue(m_Seed),
                 };
                 foreach (var drop in parse.GetValue(m_Drops) ?? Array.Empty<string>())
-                    simulation.Drops.Add(Pair(drop, "--drop", "AT:SECONDS, e.g. 20.5:1"));
+                    simulation.Drops.Add(ColonPair.Parse(drop, "--drop", "AT:SECONDS, e.g. 20.5:1"));
                 var recording = RecordingSimulator.Simulate(take, simulation);
                 var folder = Path.GetDirectoryName(Path.GetFullPath(output));
                 if (!string.IsNullOrEmpty(folder)) Directory.CreateDirectory(folder);
@@ -120,19 +120,10 @@ namespace TemporalIK.Cli.Commands
             static Vector3 Move(string text)
             {
                 if (text == null) return Vector3.Zero;
-                var (x, z) = Pair(text, "--space-move", "X:Z in metres, e.g. 0.8:-1.5");
+                var (x, z) = ColonPair.Parse(text, "--space-move", "X:Z in metres, e.g. 0.8:-1.5");
                 return new Vector3((float)x, 0, (float)z);
             }
 
-            static (double, double) Pair(string text, string option, string expected)
-            {
-                var parts = text.Split(':');
-                if (parts.Length != 2
-                    || !double.TryParse(parts[0], NumberStyles.Float, CultureInfo.InvariantCulture, out double a)
-                    || !double.TryParse(parts[1], NumberStyles.Float, CultureInfo.InvariantCulture, out double b))
-                    throw new ArgumentException($"{option} expects {expected}, found '{text}'");
-                return (a, b);
-            }
         }
     }
 }
